@@ -7,7 +7,9 @@
 // - Every node has a NodeKind (node_kinds.def), a SourceLoc (its first token), a module-unique
 //   id (dense, from 0; handy for side tables, which sema keeps beside the tree instead of
 //   rewriting it) and the comments that precede it in the source.
-// - Children are owned through std::unique_ptr. Required children are never null: where the
+// - Children are owned through ast::Ptr (a std::unique_ptr whose deleter runs the destructor):
+//   the nodes themselves live in their module's Arena (source/arena.hpp), made by ast::New,
+//   and the arena frees their memory at once when the module goes. Required children are never null: where the
 //   source had an error the parser puts an ErrorExpr / ErrorType / EmptyStmt there (the
 //   diagnostic has already been reported). Optional children are null when absent; the
 //   comment on each field says which.
@@ -17,6 +19,7 @@
 // - Downcast with ast::As<T>(node) (null if the kind differs) or ast::Cast<T>(node) (asserts).
 #pragma once
 
+#include "source/arena.hpp"
 #include "source/source_loc.hpp"
 
 #include <cassert>
@@ -24,6 +27,7 @@
 #include <memory>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace roopc::ast {
@@ -88,7 +92,27 @@ struct Expr : Node {
   using Node::Node;
 };
 
-template <class T> using Ptr = std::unique_ptr<T>;
+// Deleting a node runs its destructor (its vectors and strings own heap memory); its own
+// memory belongs to the module's arena. In the arena's plain mode (AddressSanitizer) each node
+// is an ordinary heap object, deleted as one, so the sanitizer sees every node's lifetime.
+struct NodeDeleter {
+  void operator()(Node *node) const noexcept {
+    if constexpr (Arena::kPlain)
+      delete node;
+    else
+      node->~Node();
+  }
+};
+template <class T> using Ptr = std::unique_ptr<T, NodeDeleter>;
+
+// Makes a node in `arena` (the one place nodes are made: the parser's Make<T> calls it).
+template <class T, class... Args> Ptr<T> New(Arena &arena, Args &&...args) {
+  if constexpr (Arena::kPlain)
+    return Ptr<T>(new T(std::forward<Args>(args)...));
+  else
+    return Ptr<T>(arena.New<T>(std::forward<Args>(args)...));
+}
+
 using DeclPtr = Ptr<Decl>;
 using TypePtr = Ptr<TypeNode>;
 using StmtPtr = Ptr<Stmt>;
@@ -684,7 +708,12 @@ struct Directive {
 
 struct Module : Node {
   static constexpr NodeKind kKind = NodeKind::Module;
-  explicit Module(SourceLoc loc) : Node(kKind, loc) {}
+  Module(SourceLoc loc, std::shared_ptr<Arena> nodeArena)
+      : Node(kKind, loc), arena(std::move(nodeArena)) {}
+
+  // Where this module's nodes live, and sema's tables for it (declared first, so it is
+  // destroyed after every node). Several modules of one translation may share one arena.
+  std::shared_ptr<Arena> arena;
 
   ModuleKind module_kind = ModuleKind::Program;
   FileId file = SourceLoc::kNoFile;

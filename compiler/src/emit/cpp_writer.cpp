@@ -6,6 +6,8 @@
 #include <cctype>
 #include <string>
 
+#include "source/word_table.hpp"
+
 namespace roopc::emit {
 
 CppWriter::CppWriter(std::string fileName, bool lineDirectives)
@@ -182,26 +184,27 @@ std::string CppName(std::string_view pascalName) {
       "int16_t",   "int32_t",      "int64_t",    "uint8_t",      "uint16_t",
       "uint32_t",  "size_t",       "unix",       "linux",        "main_program",
   };
-  std::string name(pascalName);
-  bool clash = std::find(kReserved.begin(), kReserved.end(), pascalName) != kReserved.end();
-  if (name.find("__") != std::string::npos || (name.size() > 1 && name[0] == '_' &&
-                                               std::isupper(static_cast<unsigned char>(name[1]))))
+  // Called for every name the emitter writes: the list is a hash table built at compile time.
+  static constexpr WordTable<kReserved.size()> kTable(kReserved, /*foldCase=*/false);
+  const std::string_view name = pascalName;
+  bool clash = kTable.Find(name) >= 0;
+  if (name.find("__") != std::string_view::npos ||
+      (name.size() > 1 && name[0] == '_' && std::isupper(static_cast<unsigned char>(name[1]))))
     clash = true;
   // names the emitter itself generates end in _result or start with pas_: keep them distinct
-  auto endsWith = [&](std::string_view suffix) {
-    return name.size() >= suffix.size() &&
-           name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0;
-  };
-  if (endsWith("_result") || endsWith("_for") || endsWith("_type"))
+  if (name.ends_with("_result") || name.ends_with("_for") || name.ends_with("_type"))
     clash = true;
   // `with1`, `with2`, ... name the records of with statements
-  if (name.size() > 4 && name.compare(0, 4, "with") == 0 &&
+  if (name.size() > 4 && name.starts_with("with") &&
       std::all_of(name.begin() + 4, name.end(),
                   [](char c) { return std::isdigit(static_cast<unsigned char>(c)); }))
     clash = true;
+  std::string result;
+  result.reserve(name.size() + 1);
+  result.append(name);
   if (clash)
-    name += '_';
-  return name;
+    result += '_';
+  return result;
 }
 
 } // namespace roopc::emit

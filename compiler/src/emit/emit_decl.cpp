@@ -106,7 +106,11 @@ EmittedUnit Emitter::runUnit() {
 Emitter::Emitter(const CheckedProgram &program, const SourceManager &sources,
                  const EmitOptions &options)
     : p_(program), sources_(sources), options_(options),
-      w_(options.sourceName, options.lineDirectives) {}
+      w_(options.sourceName, options.lineDirectives) {
+  // Room for the C++ up front (about 2.6 bytes a byte of Pascal; untouched room costs nothing):
+  // growing the text by doubling copied it and faulted in twice its size.
+  w_.reserve(4 * sources.Text(program.module->file).size());
+}
 
 int Emitter::lineOf(SourceLoc loc) const {
   if (!loc.IsValid())
@@ -125,7 +129,7 @@ void Emitter::at(SourceLoc loc) {
   if (loc.file == m.file)
     w_.setSourceLine(lineOf(loc));
   else
-    w_.setSourceLine(lineOf(loc), sources_.Name(loc.file));
+    w_.setSourceLine(lineOf(loc), sources_.DisplayName(loc.file));
 }
 
 void Emitter::comments(const std::vector<ast::Comment> &cs) {
@@ -140,7 +144,7 @@ void Emitter::comments(const std::vector<ast::Comment> &cs) {
       if (c.loc.file == p_.module->file)
         w_.setSourceLine(lineOf(c.loc));
       else
-        w_.setSourceLine(lineOf(c.loc), sources_.Name(c.loc.file));
+        w_.setSourceLine(lineOf(c.loc), sources_.DisplayName(c.loc.file));
     }
     w_.comment(c.text);
   }

@@ -79,8 +79,9 @@ private:
 };
 
 void Lexer::Run(bool append_eof) {
-  // Pascal averages well over 4 bytes of source per token (spaces and comments included)
-  out_.ReserveTokens(out_.tokens().size() + text_.size() / 4 + 16);
+  // Room for the most tokens the text can hold (one a byte): the buffer never moves. In the
+  // parser's arena that is address space only; the pages it does not fill are never touched.
+  out_.ReserveTokens(out_.tokens().size() + text_.size() + 2);
   while (true) {
     trivia_begin_ = static_cast<std::uint32_t>(out_.trivia().size());
     space_before_ = pos_ == 0;
@@ -428,8 +429,9 @@ void LexInto(const SourceManager &sources, FileId file, diag::DiagnosticEngine &
   lexer.Run(append_eof);
 }
 
-TokenizedBuffer Lex(const SourceManager &sources, FileId file, diag::DiagnosticEngine &diags) {
-  TokenizedBuffer out(sources);
+TokenizedBuffer Lex(const SourceManager &sources, FileId file, diag::DiagnosticEngine &diags,
+                    std::pmr::memory_resource *memory) {
+  TokenizedBuffer out(sources, memory);
   LexInto(sources, file, diags, out, true);
   return out;
 }

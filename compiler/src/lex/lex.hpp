@@ -8,7 +8,9 @@
 
 namespace roopc::lex {
 
-TokenizedBuffer Lex(const SourceManager &sources, FileId file, diag::DiagnosticEngine &diags);
+// The buffer's tables are allocated from `memory`.
+TokenizedBuffer Lex(const SourceManager &sources, FileId file, diag::DiagnosticEngine &diags,
+                    std::pmr::memory_resource *memory = std::pmr::new_delete_resource());
 
 // Lexes `file` and appends its tokens to `out`, with the final EndOfFile only if append_eof
 // (without it, the trivia after the last token are left in out.trivia() unattached).

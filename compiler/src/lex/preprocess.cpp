@@ -64,6 +64,9 @@ public:
 
   void Process(const TokenizedBuffer &in, int depth);
   void Finish(SourceLoc end);
+  // For a buffer that needs no rewriting (NeedsRewrite false): checks its directives and
+  // reports what the full pass would report, without copying any token.
+  void CheckDirectives(const TokenizedBuffer &in);
 
 private:
   bool Active() const { return conds_.empty() || conds_.back().active; }
@@ -124,6 +127,31 @@ void Preprocessor::EmitToken(const TokenizedBuffer &in, const Token &tok) {
   pending_.clear();
   copy.trivia_end = static_cast<std::uint32_t>(out_.trivia().size());
   out_.AddToken(copy);
+}
+
+void Preprocessor::CheckDirectives(const TokenizedBuffer &in) {
+  for (const Trivia &t : in.trivia())
+    if (t.kind == Trivia::Kind::Directive) {
+      HandleTrivia(t, 0);
+      pending_.clear();
+    }
+}
+
+// Whether preprocessing can change the token stream: a conditional can drop tokens and an
+// include adds them. Without either, every token and every comment stays where it is.
+bool NeedsRewrite(const TokenizedBuffer &in) {
+  for (const Trivia &t : in.trivia()) {
+    if (t.kind != Trivia::Kind::Directive)
+      continue;
+    const std::string &name = t.directive_name;
+    if (name == "IFDEF" || name == "IFNDEF" || name == "IFOPT" || name == "ELSE" ||
+        name == "ENDIF")
+      return true;
+    if (name == "I" && !t.directive_argument.empty() && t.directive_argument[0] != '+' &&
+        t.directive_argument[0] != '-')
+      return true;
+  }
+  return false;
 }
 
 void Preprocessor::Finish(SourceLoc end) {
@@ -264,7 +292,7 @@ void Preprocessor::Include(const Trivia &t, int depth) {
     diags_.Report(t.loc, DiagId::include_too_deep, kMaxIncludeDepth);
     return;
   }
-  TokenizedBuffer included = Lex(sources_, *file, diags_);
+  TokenizedBuffer included = Lex(sources_, *file, diags_, out_.memory());
   include_stack_.push_back(t.loc.file);
   Process(included, depth + 1);
   include_stack_.pop_back();
@@ -274,13 +302,24 @@ void Preprocessor::Include(const Trivia &t, int depth) {
 
 TokenizedBuffer Preprocess(const TokenizedBuffer &input, SourceManager &sources,
                            diag::DiagnosticEngine &diags, const PreprocessOptions &options) {
-  TokenizedBuffer out(sources);
+  TokenizedBuffer out(sources, input.memory());
   out.ReserveTokens(input.tokens().size() + 1); // includes may add more, usually none
   Preprocessor pp(sources, diags, options, out);
   pp.Process(input, 0);
   SourceLoc end = input.tokens().empty() ? SourceLoc{} : input.tokens().back().loc;
   pp.Finish(end);
   return out;
+}
+
+TokenizedBuffer Preprocess(TokenizedBuffer &&input, SourceManager &sources,
+                           diag::DiagnosticEngine &diags, const PreprocessOptions &options) {
+  if (NeedsRewrite(input))
+    return Preprocess(static_cast<const TokenizedBuffer &>(input), sources, diags, options);
+  // The usual file: the output would be a copy of the input (a fifth of lexing's time).
+  TokenizedBuffer unused(sources, input.memory());
+  Preprocessor pp(sources, diags, options, unused);
+  pp.CheckDirectives(input);
+  return std::move(input);
 }
 
 } // namespace roopc::lex

@@ -22,5 +22,9 @@ struct PreprocessOptions {
 // can list them in a depfile).
 TokenizedBuffer Preprocess(const TokenizedBuffer &input, SourceManager &sources,
                            diag::DiagnosticEngine &diags, const PreprocessOptions &options);
+// The same, taking the input over: when it has no conditional and no include (the usual
+// file) the result is the input itself, its directives checked, no token copied.
+TokenizedBuffer Preprocess(TokenizedBuffer &&input, SourceManager &sources,
+                           diag::DiagnosticEngine &diags, const PreprocessOptions &options);
 
 } // namespace roopc::lex

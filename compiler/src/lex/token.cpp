@@ -3,6 +3,8 @@
 
 #include <array>
 
+#include "source/word_table.hpp"
+
 namespace roopc::lex {
 namespace {
 
@@ -33,18 +35,17 @@ std::string_view Describe(TokenKind kind) { return kDescriptions[static_cast<std
 bool IsKeyword(TokenKind kind) { return kind >= kFirstKeyword && kind <= kLastKeyword; }
 
 TokenKind KeywordKind(std::string_view text) {
-  if (text.size() < 2 || text.size() > 14)
-    return TokenKind::Identifier;
-  char lower[16];
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    char c = text[i];
-    lower[i] = c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c;
-  }
-  std::string_view key(lower, text.size());
-  for (const KeywordEntry &e : kKeywords)
-    if (e.spelling == key)
-      return e.kind;
-  return TokenKind::Identifier;
+  // Every identifier the lexer reads is looked up here: a hash table built at compile time.
+  static constexpr WordTable<kKeywords.size()> kTable(
+      [] {
+        std::array<std::string_view, kKeywords.size()> words{};
+        for (std::size_t i = 0; i < kKeywords.size(); ++i)
+          words[i] = kKeywords[i].spelling;
+        return words;
+      }(),
+      /*foldCase=*/true);
+  const int i = kTable.Find(text);
+  return i < 0 ? TokenKind::Identifier : kKeywords[static_cast<std::size_t>(i)].kind;
 }
 
 std::string_view TokenizedBuffer::Spelling(const Token &token) const {

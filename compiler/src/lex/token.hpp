@@ -6,6 +6,7 @@
 #include "source/source_manager.hpp"
 
 #include <cstdint>
+#include <memory_resource>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -51,13 +52,18 @@ struct Token {
 };
 
 // The lexer's output: tokens in order, always ending with exactly one EndOfFile token (which
-// carries the trivia at the end of the file), literal values and trivia.
+// carries the trivia at the end of the file), literal values and trivia. Its tables live in
+// `memory` (the parser passes an arena sized from the file: source/arena.hpp).
 class TokenizedBuffer {
 public:
-  explicit TokenizedBuffer(const SourceManager &sources) : sources_(&sources) {}
+  explicit TokenizedBuffer(const SourceManager &sources,
+                           std::pmr::memory_resource *memory = std::pmr::new_delete_resource())
+      : sources_(&sources), tokens_(memory), trivia_(memory), ints_(memory), reals_(memory),
+        strings_(memory) {}
 
-  const std::vector<Token> &tokens() const { return tokens_; }
-  const std::vector<Trivia> &trivia() const { return trivia_; }
+  const std::pmr::vector<Token> &tokens() const { return tokens_; }
+  const std::pmr::vector<Trivia> &trivia() const { return trivia_; }
+  std::pmr::memory_resource *memory() const { return tokens_.get_allocator().resource(); }
   const SourceManager &sources() const { return *sources_; }
 
   std::string_view Spelling(const Token &token) const;
@@ -74,15 +80,15 @@ public:
   // Room for about `count` tokens: growing the vector token by token reallocates and faults in
   // fresh pages again and again (a fifth of the time of a large translation, bench/NOTES.md).
   void ReserveTokens(std::size_t count) { tokens_.reserve(count); }
-  std::vector<Token> &mutable_tokens() { return tokens_; }
+  std::pmr::vector<Token> &mutable_tokens() { return tokens_; }
 
 private:
   const SourceManager *sources_;
-  std::vector<Token> tokens_;
-  std::vector<Trivia> trivia_;
-  std::vector<std::uint64_t> ints_;
-  std::vector<double> reals_;
-  std::vector<std::string> strings_;
+  std::pmr::vector<Token> tokens_;
+  std::pmr::vector<Trivia> trivia_;
+  std::pmr::vector<std::uint64_t> ints_;
+  std::pmr::vector<double> reals_;
+  std::pmr::vector<std::string> strings_;
 };
 
 } // namespace roopc::lex

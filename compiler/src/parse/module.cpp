@@ -8,7 +8,7 @@ using diag::DiagId;
 
 // module = program | unit
 std::unique_ptr<ast::Module> Parser::ParseModule() {
-  auto m = std::make_unique<ast::Module>(Loc());
+  auto m = std::make_unique<ast::Module>(Loc(), arena_);
   m->id = next_id_++;
   m->file = Loc().file;
   m->leading_comments = TakeComments(0, 1);

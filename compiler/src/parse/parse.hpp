@@ -16,6 +16,9 @@ namespace roopc::parse {
 struct ParseOptions {
   lex::PreprocessOptions preprocess;
   unsigned max_depth = 500; // nesting of statements/expressions/types before "nested too deeply"
+  // Where the tree's nodes are made (ast::Module::arena). Null: a new arena, sized from the
+  // tokens, owned by the module. A driver passes one arena for the program and its units.
+  std::shared_ptr<Arena> arena;
 };
 
 std::unique_ptr<ast::Module> Parse(const lex::TokenizedBuffer &tokens,

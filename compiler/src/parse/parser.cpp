@@ -5,28 +5,37 @@
 
 #include "lex/lex.hpp"
 
+#include <algorithm>
+
 namespace roopc::parse {
 
 using diag::DiagId;
 
+namespace {
+
+// About how much tree a token stream gives (nodes, their names and child lists), for sizing a
+// module's own arena when the driver does not pass one.
+std::size_t ExpectedTreeBytes(std::size_t tokens) { return tokens * 64; }
+
+// The tokens of a file of `bytes` bytes: the lexer reserves room for one a byte (28 bytes each,
+// address space only), plus trivia and literals; the preprocessed copy when there is one.
+std::size_t ExpectedTokenBytes(std::size_t bytes) { return bytes * 40; }
+
+} // namespace
+
 Parser::Parser(const lex::TokenizedBuffer &tokens, diag::DiagnosticEngine &diags,
                const ParseOptions &options)
     : tokens_(tokens), diags_(diags), options_(options),
-      trivia_taken_(tokens.tokens().size(), false) {
+      arena_(options.arena ? options.arena
+                           : std::make_shared<Arena>(ExpectedTreeBytes(tokens.tokens().size()))) {
+  const auto &toks = tokens.tokens();
+  for (std::size_t i = 0; i < toks.size(); ++i)
+    if (toks[i].trivia_begin != toks[i].trivia_end)
+      trivia_tokens_.push_back(static_cast<std::uint32_t>(i));
+  trivia_taken_.assign(trivia_tokens_.size(), false);
   eof_.kind = TokenKind::EndOfFile;
   if (!tokens.tokens().empty())
     eof_.loc = tokens.tokens().back().loc;
-}
-
-const Token &Parser::Tok(std::size_t ahead) const {
-  // Once the error limit is hit everything looks like the end of the file, so parsing stops.
-  if (diags_.LimitReached())
-    return eof_;
-  std::size_t i = pos_ + ahead;
-  const auto &toks = tokens_.tokens();
-  if (i >= toks.size())
-    return toks.empty() ? eof_ : toks.back();
-  return toks[i];
 }
 
 bool Parser::AtAny(std::initializer_list<TokenKind> kinds) const {
@@ -131,10 +140,13 @@ std::vector<ast::Comment> Parser::TakeComments(std::size_t from, std::size_t to)
   std::vector<ast::Comment> out;
   const auto &toks = tokens_.tokens();
   to = std::min(to, toks.size());
-  for (std::size_t i = from; i < to; ++i) {
-    if (trivia_taken_[i])
+  auto first = std::lower_bound(trivia_tokens_.begin(), trivia_tokens_.end(), from);
+  for (std::size_t n = static_cast<std::size_t>(first - trivia_tokens_.begin());
+       n < trivia_tokens_.size() && trivia_tokens_[n] < to; ++n) {
+    if (trivia_taken_[n])
       continue;
-    trivia_taken_[i] = true;
+    trivia_taken_[n] = true;
+    const std::size_t i = trivia_tokens_[n];
     for (std::uint32_t k = toks[i].trivia_begin; k < toks[i].trivia_end; ++k) {
       const lex::Trivia &t = tokens_.trivia()[k];
       ast::Comment c;
@@ -188,10 +200,12 @@ std::unique_ptr<ast::Module> Parse(const lex::TokenizedBuffer &tokens,
 
 std::unique_ptr<ast::Module> ParseFile(SourceManager &sources, FileId file,
                                        diag::DiagnosticEngine &diags, const ParseOptions &options) {
-  // The raw tokens go before parsing, so the tree reuses their memory instead of fresh pages.
+  // The tokens (raw and preprocessed) live in an arena of their own, sized from the file and
+  // gone when the tree is built.
+  Arena tokenMemory(ExpectedTokenBytes(sources.Text(file).size()));
   lex::TokenizedBuffer tokens = [&] {
-    lex::TokenizedBuffer raw = lex::Lex(sources, file, diags);
-    return lex::Preprocess(raw, sources, diags, options.preprocess);
+    lex::TokenizedBuffer raw = lex::Lex(sources, file, diags, &tokenMemory);
+    return lex::Preprocess(std::move(raw), sources, diags, options.preprocess);
   }();
   auto module = Parse(tokens, diags, options);
   module->file = file;

@@ -26,7 +26,17 @@ public:
   std::unique_ptr<ast::Module> ParseModule();
 
   // ---- cursor ---------------------------------------------------------------------------
-  const Token &Tok(std::size_t ahead = 0) const;
+  // Inline: the parser asks for the current token several times per token.
+  const Token &Tok(std::size_t ahead = 0) const {
+    // Once the error limit is hit everything looks like the end of the file, so parsing stops.
+    if (diags_.LimitReached())
+      return eof_;
+    const std::size_t i = pos_ + ahead;
+    const auto &toks = tokens_.tokens();
+    if (i >= toks.size())
+      return toks.empty() ? eof_ : toks.back();
+    return toks[i];
+  }
   TokenKind Kind(std::size_t ahead = 0) const { return Tok(ahead).kind; }
   bool At(TokenKind kind) const { return Kind() == kind; }
   bool AtAny(std::initializer_list<TokenKind> kinds) const;
@@ -86,7 +96,7 @@ public:
 
   // ---- building nodes ---------------------------------------------------------------------
   template <class T> ast::Ptr<T> Make(SourceLoc loc) {
-    auto node = std::make_unique<T>(loc);
+    ast::Ptr<T> node = ast::New<T>(*arena_, loc);
     node->id = next_id_++;
     return node;
   }
@@ -170,17 +180,22 @@ public:
   const ParseOptions &options_;
 
 private:
+  std::shared_ptr<Arena> arena_; // the nodes' memory (ParseOptions::arena or a new one)
   std::size_t pos_ = 0;
   std::size_t last_error_pos_ = SIZE_MAX;
   unsigned depth_ = 0;
   bool depth_reported_ = false;
   std::uint32_t next_id_ = 0;
-  std::vector<bool> trivia_taken_; // per token: its leading trivia went to a node
+  // The tokens that have leading trivia (comments, directives), in order, and whether a node
+  // took them: TakeComments visits only these, not every token of its range.
+  std::vector<std::uint32_t> trivia_tokens_;
+  std::vector<bool> trivia_taken_; // parallel to trivia_tokens_
   Token eof_;
 
 public:
   bool case_arm_ = false; // parsing the statement of a case arm: `; else` belongs to the case
   std::uint32_t NodeCount() const { return next_id_; }
+  const std::shared_ptr<Arena> &arena() const { return arena_; }
 };
 
 } // namespace roopc::parse

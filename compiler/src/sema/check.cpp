@@ -15,10 +15,14 @@ CheckedProgram Check(const ast::Module &module, const SourceManager &sources,
                      diag::DiagnosticEngine &diags, const CheckOptions &options) {
   CheckedProgram out;
   out.module = &module;
-  out.types = std::make_unique<TypeTable>();
-  out.symbols = std::make_unique<SymbolTable>();
-  out.exprs.resize(module.node_count);
-  out.typeOf.resize(module.node_count, nullptr);
+  out.types = std::make_unique<TypeTable>(module.arena);
+  out.symbols = std::make_unique<SymbolTable>(module.arena);
+  // The side tables live in the module's arena, beside the tree they describe.
+  out.exprs = ast::NodeTable<ExprInfo>(module.arena, module.node_count);
+  out.typeOf = ast::NodeTable<const Type *>(module.arena, module.node_count, nullptr);
+  out.declared = ast::NodeMap<std::vector<Symbol *>>(module.arena, module.node_count);
+  out.routines = ast::NodeMap<Routine *>(module.arena, module.node_count);
+  out.withFirstBinding = ast::NodeMap<int>(module.arena, module.node_count);
   Checker checker(module, sources, diags, options, out);
   checker.run();
   return out;
@@ -28,12 +32,6 @@ Checker::Checker(const ast::Module &module, const SourceManager &sources,
                  diag::DiagnosticEngine &diags, const CheckOptions &options, CheckedProgram &out)
     : module_(module), sources_(sources), diags_(diags), options_(options), out_(out),
       types_(*out.types), symbols_(*out.symbols) {}
-
-ExprInfo &Checker::infoOf(const ast::Node &n) {
-  if (n.id >= out_.exprs.size())
-    out_.exprs.resize(n.id + 1);
-  return out_.exprs[n.id];
-}
 
 void Checker::notSupported(SourceLoc loc, const std::string &what) {
   diags_.Report(loc, DiagId::sema_not_supported, what);

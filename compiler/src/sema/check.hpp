@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "ast/ast.hpp"
+#include "ast/node_table.hpp"
 #include "diag/diagnostic.hpp"
 #include "sema/boxed.hpp"
 #include "sema/builtins.hpp"
@@ -99,12 +100,13 @@ struct CheckedProgram {
   Scope *systemScope = nullptr;
   Scope *globalScope = nullptr;
 
-  std::vector<ExprInfo> exprs;               // by node id (expressions)
-  std::vector<const Type *> typeOf;          // by node id (type denoters)
-  std::unordered_map<std::uint32_t, std::vector<Symbol *>> declared; // decl id -> its names
-  std::unordered_map<std::uint32_t, Routine *> routines;            // RoutineDecl id
+  // By node id, in the module's arena (ast/node_table.hpp).
+  ast::NodeTable<ExprInfo> exprs;            // by node id (expressions)
+  ast::NodeTable<const Type *> typeOf;       // by node id (type denoters)
+  ast::NodeMap<std::vector<Symbol *>> declared; // decl id -> its names
+  ast::NodeMap<Routine *> routines;             // RoutineDecl id
   std::vector<WithBinding> withBindings;
-  std::unordered_map<std::uint32_t, int> withFirstBinding; // WithStmt id -> first binding
+  ast::NodeMap<int> withFirstBinding;           // WithStmt id -> first binding
   // Routines (by their body's RoutineDecl id) that contain a `goto` or label statement.
   std::vector<UsedUnitInfo> units;
   std::string unitName; // for a unit: its name as declared (the C++ namespace, lower case)

@@ -175,7 +175,11 @@ private:
   void callIfParameterless(const ast::Expr &e);
 
   // ---- helpers
-  ExprInfo &infoOf(const ast::Node &n);
+  ExprInfo &infoOf(const ast::Node &n) { // inline: called several times per node
+    if (n.id >= out_.exprs.size())
+      out_.exprs.resize(n.id + 1);
+    return out_.exprs[n.id];
+  }
   void notSupported(SourceLoc loc, const std::string &what);
   std::string quote(const Type *t) const { return "'" + PascalName(t) + "'"; }
   bool inRoutineChain(const Routine *r) const;

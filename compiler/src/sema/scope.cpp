@@ -27,6 +27,12 @@ Symbol *Scope::lookup(std::string_view name) const {
   return nullptr;
 }
 
+SymbolTable::SymbolTable(std::shared_ptr<std::pmr::memory_resource> memory)
+    : memory_(std::move(memory)),
+      scopes_(memory_ ? memory_.get() : std::pmr::new_delete_resource()),
+      symbols_(memory_ ? memory_.get() : std::pmr::new_delete_resource()),
+      routines_(memory_ ? memory_.get() : std::pmr::new_delete_resource()) {}
+
 Scope *SymbolTable::pushScope(Scope *parent, Routine *routine) {
   Scope &s = scopes_.emplace_back();
   s.parent = parent;

@@ -4,6 +4,8 @@
 #pragma once
 
 #include <deque>
+#include <memory>
+#include <memory_resource>
 #include <string>
 #include <string_view>
 #include <unordered_map>
@@ -74,6 +76,9 @@ std::string Lower(std::string_view s);
 
 class SymbolTable {
 public:
+  // Symbols, routines and scopes live in `memory` (sema::Check passes the module's arena;
+  // null: the heap).
+  explicit SymbolTable(std::shared_ptr<std::pmr::memory_resource> memory = nullptr);
   Scope *pushScope(Scope *parent, Routine *routine);
   Symbol *newSymbol(Symbol::Kind kind, std::string name);
   Routine *newRoutine();
@@ -82,9 +87,10 @@ public:
   Symbol *declare(Scope *scope, Symbol *s);
 
 private:
-  std::deque<Scope> scopes_;
-  std::deque<Symbol> symbols_;
-  std::deque<Routine> routines_;
+  std::shared_ptr<std::pmr::memory_resource> memory_; // kept alive while the symbols are
+  std::pmr::deque<Scope> scopes_;
+  std::pmr::deque<Symbol> symbols_;
+  std::pmr::deque<Routine> routines_;
 };
 
 } // namespace roopc::sema

@@ -7,7 +7,7 @@ namespace roopc::sema {
 
 namespace {
 
-Type *MakeInt(std::deque<Type> &types, IntKind k) {
+Type *MakeInt(std::pmr::deque<Type> &types, IntKind k) {
   Type &t = types.emplace_back();
   t.kind = TypeKind::Integer;
   t.intKind = k;
@@ -19,7 +19,10 @@ Type *MakeInt(std::deque<Type> &types, IntKind k) {
 
 } // namespace
 
-TypeTable::TypeTable() {
+TypeTable::TypeTable(std::shared_ptr<std::pmr::memory_resource> memory)
+    : memory_(std::move(memory)),
+      types_(memory_ ? memory_.get() : std::pmr::new_delete_resource()),
+      objects_(memory_ ? memory_.get() : std::pmr::new_delete_resource()) {
   auto simple = [this](TypeKind kind, const char *name) {
     Type *t = make(kind);
     t->name = name;

@@ -5,6 +5,8 @@
 
 #include <cstdint>
 #include <deque>
+#include <memory>
+#include <memory_resource>
 #include <string>
 #include <vector>
 
@@ -107,7 +109,8 @@ struct Type {
 // Owns every type of one compilation; pointers it hands out stay valid for its lifetime.
 class TypeTable {
 public:
-  TypeTable();
+  // The types live in `memory` (sema::Check passes the module's arena; null: the heap).
+  explicit TypeTable(std::shared_ptr<std::pmr::memory_resource> memory = nullptr);
   TypeTable(const TypeTable &) = delete;
   TypeTable &operator=(const TypeTable &) = delete;
 
@@ -129,8 +132,9 @@ public:
   Type *makeObject();
 
 private:
-  std::deque<Type> types_;
-  std::deque<ObjectInfo> objects_;
+  std::shared_ptr<std::pmr::memory_resource> memory_; // kept alive while the types are
+  std::pmr::deque<Type> types_;
+  std::pmr::deque<ObjectInfo> objects_;
   const Type *error_, *void_, *boolean_, *char_, *string_, *text_, *nil_, *pointer_;
   const Type *ints_[5];
   const Type *reals_[5];

@@ -6,7 +6,6 @@
 #include <cerrno>
 #include <cstring>
 #include <fstream>
-#include <sstream>
 
 namespace roopc {
 
@@ -17,14 +16,32 @@ std::optional<FileId> SourceManager::AddFile(const std::string &path, std::strin
       *error = std::strerror(errno);
     return std::nullopt;
   }
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
+  // One read of the size the file has (a stream copy grew its buffer step by step: a tenth
+  // of the page faults of a large translation), then whatever more there is (a pipe).
+  std::string bytes;
+  in.seekg(0, std::ios::end);
+  const std::streamoff size = in.tellg();
+  in.seekg(0, std::ios::beg);
+  if (!in || size < 0) {
+    in.clear();
+    in.seekg(0, std::ios::beg);
+    in.clear();
+  } else if (size > 0) {
+    bytes.resize(static_cast<std::size_t>(size));
+    in.read(bytes.data(), size);
+    bytes.resize(static_cast<std::size_t>(in.gcount()));
+  }
+  char chunk[65536];
+  while (in && !in.eof()) {
+    in.read(chunk, sizeof chunk);
+    bytes.append(chunk, static_cast<std::size_t>(in.gcount()));
+  }
   if (in.bad()) {
     if (error != nullptr)
       *error = "read error";
     return std::nullopt;
   }
-  return AddBuffer(path, std::move(bytes).str());
+  return AddBuffer(path, std::move(bytes));
 }
 
 FileId SourceManager::AddBuffer(std::string name, std::string bytes) {
@@ -43,8 +60,17 @@ FileId SourceManager::AddBuffer(std::string name, std::string bytes) {
 }
 
 void SourceManager::IndexLines(File &file) {
+  file.line_starts.reserve(file.text_size / 16 + 2); // about 20 bytes a line in Pascal
   file.line_starts.push_back(0);
   const std::string &b = file.bytes;
+  const char *text = b.data();
+  if (std::memchr(text, '\r', file.text_size) == nullptr) {
+    // LF only (the usual case): memchr finds each line end.
+    for (const char *p = text, *end = text + file.text_size;
+         (p = static_cast<const char *>(std::memchr(p, '\n', end - p))) != nullptr;)
+      file.line_starts.push_back(static_cast<std::uint32_t>(++p - text));
+    return;
+  }
   for (std::size_t i = 0; i < file.text_size; ++i) {
     if (b[i] == '\r') {
       if (i + 1 < file.text_size && b[i + 1] == '\n')
@@ -73,6 +99,18 @@ const std::string &SourceManager::Name(FileId file) const {
   return f == nullptr ? kUnknown : f->name;
 }
 
+const std::string &SourceManager::DisplayName(FileId file) const {
+  const File *f = Lookup(file);
+  if (f != nullptr && !f->display_name.empty())
+    return f->display_name;
+  return Name(file);
+}
+
+void SourceManager::SetDisplayName(FileId file, std::string name) {
+  if (file < files_.size())
+    files_[file]->display_name = std::move(name);
+}
+
 std::optional<FileId> SourceManager::FindByName(std::string_view name) const {
   for (std::size_t i = 0; i < files_.size(); ++i)
     if (files_[i]->name == name)
@@ -84,10 +122,22 @@ LineCol SourceManager::GetLineCol(SourceLoc loc) const {
   const File *f = Lookup(loc.file);
   if (f == nullptr)
     return {};
-  std::uint32_t offset = std::min<std::uint32_t>(loc.offset, f->text_size);
-  auto it = std::upper_bound(f->line_starts.begin(), f->line_starts.end(), offset);
-  auto line = static_cast<std::uint32_t>(it - f->line_starts.begin());
-  return {line, offset - f->line_starts[line - 1] + 1};
+  const std::uint32_t offset = std::min<std::uint32_t>(loc.offset, f->text_size);
+  const std::vector<std::uint32_t> &starts = f->line_starts;
+  auto contains = [&](std::uint32_t i) { // line i (0-based) holds offset
+    return starts[i] <= offset && (i + 1 == starts.size() || offset < starts[i + 1]);
+  };
+  std::uint32_t line = f->last_line; // 0-based
+  if (!contains(line)) {
+    if (line + 1 < starts.size() && contains(line + 1)) {
+      ++line;
+    } else {
+      auto it = std::upper_bound(starts.begin(), starts.end(), offset);
+      line = static_cast<std::uint32_t>(it - starts.begin()) - 1;
+    }
+    f->last_line = line;
+  }
+  return {line + 1, offset - starts[line] + 1};
 }
 
 std::string_view SourceManager::GetLine(FileId file, std::uint32_t line) const {

@@ -29,6 +29,11 @@ public:
   std::string_view Text(FileId file) const;
   // The name the file was added under (the path as given).
   const std::string &Name(FileId file) const;
+  // The name generated code gives the file (`#line`): set by the driver to a path that does
+  // not depend on where the tree sits (relative to the working folder, or to the built-in
+  // unit folder), so the C++ of the same sources is byte-identical anywhere. Defaults to Name.
+  const std::string &DisplayName(FileId file) const;
+  void SetDisplayName(FileId file, std::string name);
   std::size_t FileCount() const { return files_.size(); }
 
   // Finds a file already added under this exact path.
@@ -44,9 +49,14 @@ public:
 private:
   struct File {
     std::string name;
+    std::string display_name; // empty: name
     std::string bytes;
     std::size_t text_size = 0;              // bytes before the first Ctrl-Z
     std::vector<std::uint32_t> line_starts; // offset of the first byte of each line
+    // The line (0-based) GetLineCol found last: the emitter asks about locations in source
+    // order, so the next answer is usually this line or the one after (a cache, not state
+    // anyone can observe; a SourceManager is used by one thread).
+    mutable std::uint32_t last_line = 0;
   };
   static void IndexLines(File &file);
   const File *Lookup(FileId file) const;

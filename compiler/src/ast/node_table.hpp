@@ -1,0 +1,160 @@
+// NodeTable<T>: a side table indexed by node id (ast::Node::id, dense from 0), as sema keeps
+// beside the tree (the type and value of every expression, the type of every type denoter).
+// Its storage comes from a memory resource, normally the module's arena (ast::Module::arena),
+// so a table of a few hundred thousand entries costs a few huge-page faults instead of one
+// fault per 4 KB. The table keeps its memory resource alive (a shared_ptr), so it may outlive
+// the module. Unlike a std::pmr::vector, moving a table (or move-assigning it, as
+// `checked = sema::Check(...)` does) always takes the storage over, never copies the entries.
+#pragma once
+
+#include <cassert>
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <memory_resource>
+#include <new>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+namespace roopc::ast {
+
+template <class T> class NodeTable {
+public:
+  NodeTable() = default;
+  // `memory` null: the heap.
+  explicit NodeTable(std::shared_ptr<std::pmr::memory_resource> memory)
+      : owner_(std::move(memory)),
+        memory_(owner_ ? owner_.get() : std::pmr::new_delete_resource()) {}
+  NodeTable(std::shared_ptr<std::pmr::memory_resource> memory, std::size_t size,
+            const T &value = T())
+      : NodeTable(std::move(memory)) {
+    resize(size, value);
+  }
+  NodeTable(NodeTable &&other) noexcept
+      : owner_(std::move(other.owner_)), memory_(std::exchange(other.memory_, std::pmr::new_delete_resource())),
+        data_(std::exchange(other.data_, nullptr)),
+        size_(std::exchange(other.size_, 0)), capacity_(std::exchange(other.capacity_, 0)) {}
+  NodeTable &operator=(NodeTable &&other) noexcept {
+    if (this != &other) {
+      release();
+      owner_ = std::move(other.owner_);
+      memory_ = std::exchange(other.memory_, std::pmr::new_delete_resource());
+      data_ = std::exchange(other.data_, nullptr);
+      size_ = std::exchange(other.size_, 0);
+      capacity_ = std::exchange(other.capacity_, 0);
+    }
+    return *this;
+  }
+  NodeTable(const NodeTable &) = delete;
+  NodeTable &operator=(const NodeTable &) = delete;
+  ~NodeTable() { release(); }
+
+  std::size_t size() const { return size_; }
+  bool empty() const { return size_ == 0; }
+  T &operator[](std::size_t i) {
+    assert(i < size_);
+    return data_[i];
+  }
+  const T &operator[](std::size_t i) const {
+    assert(i < size_);
+    return data_[i];
+  }
+  T *begin() { return data_; }
+  T *end() { return data_ + size_; }
+  const T *begin() const { return data_; }
+  const T *end() const { return data_ + size_; }
+
+  // Grows to `size` entries, the new ones copies of `value` (a table never shrinks).
+  void resize(std::size_t size, const T &value = T()) {
+    if (size <= size_)
+      return;
+    if (size > capacity_)
+      grow(size > capacity_ * 2 ? size : capacity_ * 2);
+    for (std::size_t i = size_; i < size; ++i)
+      ::new (static_cast<void *>(data_ + i)) T(value);
+    size_ = size;
+  }
+
+private:
+  void grow(std::size_t capacity) {
+    T *fresh = static_cast<T *>(memory_->allocate(capacity * sizeof(T), alignof(T)));
+    for (std::size_t i = 0; i < size_; ++i) {
+      ::new (static_cast<void *>(fresh + i)) T(std::move(data_[i]));
+      data_[i].~T();
+    }
+    if (data_ != nullptr)
+      memory_->deallocate(data_, capacity_ * sizeof(T), alignof(T));
+    data_ = fresh;
+    capacity_ = capacity;
+  }
+  void release() {
+    if constexpr (!std::is_trivially_destructible_v<T>)
+      for (std::size_t i = 0; i < size_; ++i)
+        data_[i].~T();
+    if (data_ != nullptr)
+      memory_->deallocate(data_, capacity_ * sizeof(T), alignof(T));
+    data_ = nullptr;
+    size_ = capacity_ = 0;
+  }
+
+  std::shared_ptr<std::pmr::memory_resource> owner_;
+  std::pmr::memory_resource *memory_ = std::pmr::new_delete_resource();
+  T *data_ = nullptr;
+  std::size_t size_ = 0;
+  std::size_t capacity_ = 0;
+};
+
+// NodeMap<V>: a side table for the few nodes that have an entry (a declaration's symbols, a
+// routine's sema record, a with statement's first binding), with the part of
+// std::unordered_map's interface sema and the emitter use: m[id] = v, find(id) / end(),
+// count(id), iteration over the entries as `[id, value]` (in the order they were added).
+// A dense index by node id (4 bytes a node, in the arena) points into a compact entry list:
+// a lookup is two loads, no hashing and no chain of heap nodes (those lookups were a tenth of
+// a large translation's time, cache misses mostly).
+template <class V> class NodeMap {
+public:
+  struct Entry {
+    std::uint32_t first; // the node id
+    V second;
+  };
+  using iterator = Entry *;
+  using const_iterator = const Entry *;
+
+  NodeMap() = default;
+  // `nodes`: the module's node count (ids beyond it grow the index); `memory` null: the heap.
+  NodeMap(std::shared_ptr<std::pmr::memory_resource> memory, std::size_t nodes)
+      : index_(std::move(memory), nodes, 0u) {}
+
+  V &operator[](std::uint32_t id) {
+    if (Entry *e = find(id); e != end())
+      return e->second;
+    index_.resize(static_cast<std::size_t>(id) + 1, 0u);
+    entries_.push_back(Entry{id, V()});
+    index_[id] = static_cast<std::uint32_t>(entries_.size());
+    return entries_.back().second;
+  }
+  iterator find(std::uint32_t id) {
+    if (id >= index_.size() || index_[id] == 0)
+      return end();
+    return entries_.data() + (index_[id] - 1);
+  }
+  const_iterator find(std::uint32_t id) const {
+    if (id >= index_.size() || index_[id] == 0)
+      return end();
+    return entries_.data() + (index_[id] - 1);
+  }
+  std::size_t count(std::uint32_t id) const { return find(id) == end() ? 0 : 1; }
+  std::size_t size() const { return entries_.size(); }
+  bool empty() const { return entries_.empty(); }
+  iterator begin() { return entries_.data(); }
+  iterator end() { return entries_.data() + entries_.size(); }
+  const_iterator begin() const { return entries_.data(); }
+  const_iterator end() const { return entries_.data() + entries_.size(); }
+
+private:
+  NodeTable<std::uint32_t> index_; // node id -> 1 + position in entries_, 0: none
+  std::vector<Entry> entries_;     // in the order they were added (few: on the heap)
+};
+
+} // namespace roopc::ast

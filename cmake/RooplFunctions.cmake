@@ -1,20 +1,22 @@
 # add_roopl_program(): build a Turbo Pascal / ROOPL program with roopc and the ROOPL runtime.
 #
-#   add_roopl_program(<target> SOURCES main.pas [more.pas ...] [UNIT_PATH dir ...])
+#   add_roopl_program(<target> SOURCES main.pas [more.pas ...] [UNIT_PATH dir ...]
+#                     [DEFINES NAME ...])
 #
 # The first .pas file of SOURCES is the program; further .pas files are units or include files
 # it uses (listed only so IDEs show them: roopc finds units through UNIT_PATH, the program's
 # folder and the runtime's units, and reports every file it read in a depfile, so editing any
 # unit or include file rebuilds the program). Non-Pascal SOURCES (C++ files) are compiled into
-# the executable as they are. The executable lands where the project puts executables
-# (build/bin in this tree).
+# the executable as they are. DEFINES names conditional symbols defined for the program and
+# every unit it uses, as {$DEFINE NAME} (roopc -D NAME) does. The executable lands where the
+# project puts executables (build/bin in this tree).
 #
 # Works in the ROOPL tree itself (targets roopc and roopl_rt) and, after `cmake --install`, from
 # any project through `find_package(roopl CONFIG)` (targets roopl::roopc and roopl::runtime).
 include_guard(GLOBAL)
 
 function(add_roopl_program target)
-  cmake_parse_arguments(PARSE_ARGV 1 ARG "" "" "SOURCES;UNIT_PATH")
+  cmake_parse_arguments(PARSE_ARGV 1 ARG "" "" "SOURCES;UNIT_PATH;DEFINES")
   if(ARG_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "add_roopl_program(${target}): unexpected arguments: ${ARG_UNPARSED_ARGUMENTS}")
   endif()
@@ -68,11 +70,14 @@ function(add_roopl_program target)
   set(out_units "${out_dir}/${program_name}.units.cpp")
   set(depfile "${out_dir}/${program_name}.d")
 
-  set(include_args "")
+  set(roopc_args "")
   set(pascal_deps "${program_abs}")
   foreach(dir IN LISTS ARG_UNIT_PATH)
     get_filename_component(dir_abs "${dir}" ABSOLUTE BASE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
-    list(APPEND include_args -I "${dir_abs}")
+    list(APPEND roopc_args -I "${dir_abs}")
+  endforeach()
+  foreach(name IN LISTS ARG_DEFINES)
+    list(APPEND roopc_args -D "${name}")
   endforeach()
   foreach(src IN LISTS extra_pascal)
     get_filename_component(src_abs "${src}" ABSOLUTE BASE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
@@ -82,7 +87,7 @@ function(add_roopl_program target)
   add_custom_command(
     OUTPUT "${out_cpp}" "${out_units}"
     COMMAND "${CMAKE_COMMAND}" -E make_directory "${out_dir}"
-    COMMAND ${roopc} --out-dir "${out_dir}" --depfile "${depfile}" ${include_args} "${program_file}"
+    COMMAND ${roopc} --out-dir "${out_dir}" --depfile "${depfile}" ${roopc_args} "${program_file}"
     DEPENDS ${pascal_deps} ${roopc}
     DEPFILE "${depfile}"
     WORKING_DIRECTORY "${program_dir}"

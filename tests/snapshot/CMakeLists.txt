@@ -41,6 +41,19 @@ add_test(NAME snapshot.driver
           ${CMAKE_CURRENT_BINARY_DIR}/driver)
 set_tests_properties(snapshot.driver PROPERTIES LABELS snapshot TIMEOUT 600)
 
+# roopc --version (the project's version), -D NAME in a program and its unit, --help.
+add_test(NAME snapshot.cli
+  COMMAND ${ROOPL_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli.sh $<TARGET_FILE:roopc>
+          ${PROJECT_VERSION} ${CMAKE_CURRENT_BINARY_DIR}/cli)
+set_tests_properties(snapshot.cli PROPERTIES LABELS snapshot TIMEOUT 600)
+
+# The same sources give the same bytes of C++ from two copies of the tree (relative and
+# absolute paths, add_roopl_program with the build folder inside and outside the tree).
+add_test(NAME snapshot.reproducible
+  COMMAND ${ROOPL_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/reproducible.sh $<TARGET_FILE:roopc>
+          ${PROJECT_SOURCE_DIR}/cmake ${CMAKE_CURRENT_BINARY_DIR}/reproducible)
+set_tests_properties(snapshot.reproducible PROPERTIES LABELS snapshot TIMEOUT 600)
+
 # roopc never crashes, hangs or accepts what it cannot translate: every .pas of the suite and
 # twenty malformed inputs.
 add_test(NAME snapshot.no_crash

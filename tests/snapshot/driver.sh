@@ -82,19 +82,19 @@ out=$(timeout 60 "$roopc" run args.pas -- again)
 check "cached run status" 1 $?
 check "cache reused" 1 "$(find "$work/cache/roopc" -type f -perm -u+x | wc -l)"
 
-# roopc re-executes itself with a huge-page malloc tunable (driver/hugepages.cpp); the
-# program it runs must see the environment roopc was started with.
+# roopc changes nothing in the environment: the program it runs sees the one roopc was started
+# with (an earlier roopc re-executed itself with a malloc tunable and had to restore it).
 cat >env.pas <<'PAS'
 program Env;
 uses dos;
 begin
-  writeln('[', GetEnv('GLIBC_TUNABLES'), '][', GetEnv('ROOPC_SAVED_GLIBC_TUNABLES'), ']')
+  writeln('[', GetEnv('GLIBC_TUNABLES'), '][', GetEnv('ROOPC_TEST_ENV'), ']')
 end.
 PAS
-out=$(env -u GLIBC_TUNABLES timeout 300 "$roopc" run env.pas)
+out=$(env -u GLIBC_TUNABLES -u ROOPC_TEST_ENV timeout 300 "$roopc" run env.pas)
 check "roopc run: no GLIBC_TUNABLES for the program when the user had none" "[][]" "$out"
-out=$(GLIBC_TUNABLES=glibc.malloc.check=0 timeout 60 "$roopc" run env.pas)
-check "roopc run: the user's GLIBC_TUNABLES, unchanged" "[glibc.malloc.check=0][]" "$out"
+out=$(GLIBC_TUNABLES=glibc.malloc.check=0 ROOPC_TEST_ENV='a b' timeout 60 "$roopc" run env.pas)
+check "roopc run: the user's environment, unchanged" "[glibc.malloc.check=0][a b]" "$out"
 
 if [[ $fails -ne 0 ]]; then
   exit 1

@@ -1,6 +1,10 @@
 # driver: the roopc executable (command line, translation, roopc build / roopc run).
-add_executable(roopc main.cpp translate.cpp build.cpp hugepages.cpp)
-target_include_directories(roopc PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+add_executable(roopc main.cpp translate.cpp build.cpp)
+target_include_directories(roopc PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..
+                                         ${CMAKE_CURRENT_BINARY_DIR}/generated)
+# `roopc --version` prints the toolchain's version (project(roopl VERSION ...) at the top).
+configure_file(roopc_version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/roopc_version.hpp
+               @ONLY)
 target_link_libraries(roopc PRIVATE roopc_parse roopc_sema roopc_emit CLI11::CLI11)
 # The built-in units (crt, dos, printer, roopl: Pascal sources) of the source tree; an installed
 # roopc reads <prefix>/share/roopl/units.

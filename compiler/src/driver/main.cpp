@@ -1,16 +1,18 @@
 // roopc's command line (CLI11): `roopc [options] FILE.pas` translates to C++,
 // `roopc build FILE.pas [-o EXE] [-g]` compiles it with the runtime, `roopc run FILE.pas
-// [-- ARGS]` builds into a cache and runs it. Exit status: 0 ok, 1 source errors, 2 bad usage
-// or unreadable file, 3 the C++ compiler rejected roopc's output (a roopc bug).
+// [-- ARGS]` builds into a cache and runs it; `roopc --version`, `roopc --help` (every mode's
+// options), `roopc build --help`. Exit status: 0 ok, 1 source errors, 2 bad usage or
+// unreadable file, 3 the C++ compiler rejected roopc's output (a roopc bug).
 #include <CLI/CLI.hpp>
 
+#include <cctype>
 #include <cstdlib>
 #include <iostream>
 #include <map>
 
 #include "driver/build.hpp"
-#include "driver/hugepages.hpp"
 #include "driver/translate.hpp"
+#include "roopc_version.hpp"
 
 namespace {
 
@@ -22,6 +24,19 @@ void AddCommonOptions(CLI::App &app, TranslateOptions &t, std::string &format) {
   app.add_option("-I", t.includeDirs, "Add DIR to the unit and include file search path")
       ->type_name("DIR")
       ->allow_extra_args(false);
+  app.add_option("-D", t.defines,
+                 "Define the conditional symbol NAME, as {$DEFINE NAME} does, in the program "
+                 "and every unit it uses (repeatable; -DNAME works too)")
+      ->type_name("NAME")
+      ->allow_extra_args(false)
+      ->check(
+          [](const std::string &name) {
+            bool ok = !name.empty() && !std::isdigit(static_cast<unsigned char>(name[0]));
+            for (char c : name)
+              ok = ok && (std::isalnum(static_cast<unsigned char>(c)) || c == '_');
+            return ok ? std::string() : "a conditional symbol is a Pascal identifier: " + name;
+          },
+          "identifier");
   app.add_flag_callback(
       "--no-line-directives", [&t] { t.lineDirectives = false; },
       "Do not write #line directives into the C++");
@@ -33,10 +48,13 @@ void AddCommonOptions(CLI::App &app, TranslateOptions &t, std::string &format) {
 } // namespace
 
 int main(int argc, char **argv) {
-  roopc::driver::UseHugePages(argv);
-  CLI::App app{"roopc: translates Turbo Pascal 7 programs to C++ and builds them"};
+  CLI::App app{"roopc " ROOPC_VERSION
+               ": translates Turbo Pascal 7 programs to C++ and builds them"};
   app.require_subcommand(0, 1);
   app.fallthrough(false);
+  app.set_version_flag("--version", "roopc " ROOPC_VERSION, "Print roopc's version and exit");
+  app.footer("`roopc --help` lists every subcommand's options; `roopc build --help` and `roopc "
+             "run --help` show one. More: docs/tutorial.md and README.md.");
 
   TranslateOptions translate;
   std::string format = "text";
@@ -74,6 +92,11 @@ int main(int argc, char **argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp &e) {
+    // The top-level help shows the subcommands' options too; `roopc build --help` its own.
+    if (app.get_subcommands().empty()) {
+      std::cout << app.help("", CLI::AppFormatMode::All);
+      return 0;
+    }
     return app.exit(e);
   } catch (const CLI::CallForAllHelp &e) {
     return app.exit(e);

@@ -65,11 +65,32 @@ struct LoadedUnit {
   sema::CheckedProgram checked;
 };
 
-// The file name #line gives a unit: a built-in unit is named by its bare file name
-// (`roopl.pas`), so the generated C++ and run-time error messages do not depend on where the
-// toolchain sits; a user unit by its path as DisplayPath gives it.
-std::string UnitDisplayPath(const LoadedUnit &u) {
-  return u.builtin ? fs::path(u.path).filename().generic_string() : DisplayPath(u.path);
+// The names generated code gives the files read (#line, the header comment), so the C++ of
+// the same sources is byte-identical wherever the tree sits (ccache, distcc): a file of the
+// built-in unit folder by its path inside that folder (`roopl.pas`, `roopl_interface.inc`),
+// so the C++ does not depend on where the toolchain is installed; any other file by its path
+// relative to the working folder (DisplayPath), never absolute.
+void AssignDisplayNames(SourceManager &sources, const fs::path &builtinDir) {
+  std::error_code ec;
+  const fs::path builtin =
+      builtinDir.empty() ? fs::path() : fs::weakly_canonical(fs::absolute(builtinDir, ec), ec);
+  for (FileId f = 0; f < sources.FileCount(); ++f) {
+    const std::string &name = sources.Name(f);
+    if (!builtin.empty()) {
+      const fs::path file = fs::weakly_canonical(fs::absolute(name, ec), ec);
+      const fs::path inside = file.lexically_relative(builtin);
+      if (!inside.empty() && *inside.begin() != "..") {
+        sources.SetDisplayName(f, inside.generic_string());
+        continue;
+      }
+    }
+    sources.SetDisplayName(f, DisplayPath(name));
+  }
+}
+
+// The file name #line gives a unit (AssignDisplayNames).
+std::string UnitDisplayPath(const SourceManager &sources, const LoadedUnit &u) {
+  return sources.DisplayName(u.module->file);
 }
 
 // `system` is always there: using it is a mistake sema reports.
@@ -242,13 +263,15 @@ TranslateResult Translate(const TranslateOptions &options, std::ostream &err) {
   diag::DiagnosticEngine diags;
   parse::ParseOptions popts;
   popts.preprocess.include_dirs = options.includeDirs;
+  popts.preprocess.defines = options.defines; // every unit is parsed with these options too
   std::unique_ptr<ast::Module> module = parse::ParseFile(sources, *file, diags, popts);
   // Sema runs on a tree with syntax errors too (ErrorExpr/ErrorType stand in), so one run
   // reports the semantic errors beside the syntax ones.
   std::vector<fs::path> includeDirs;
   for (const std::string &d : options.includeDirs)
     includeDirs.emplace_back(d);
-  UnitLoader loader(sources, diags, popts, includeDirs, FindRuntime().unitsDir);
+  const fs::path builtinDir = FindRuntime().unitsDir;
+  UnitLoader loader(sources, diags, popts, includeDirs, builtinDir);
   sema::CheckedProgram checked;
   if (module) {
     loader.loadUsedBy(*module, fs::path(options.input).parent_path());
@@ -271,9 +294,10 @@ TranslateResult Translate(const TranslateOptions &options, std::ostream &err) {
   const fs::path cppPath = outDir / (stem + ".cpp");
   const fs::path unitsPath = outDir / (stem + ".units.cpp");
 
+  AssignDisplayNames(sources, builtinDir);
   emit::EmitOptions eopts;
   eopts.lineDirectives = options.lineDirectives;
-  eopts.sourceName = DisplayPath(options.input);
+  eopts.sourceName = sources.DisplayName(*file);
   if (module->module_kind == ast::ModuleKind::Unit) {
     // a unit on its own: FILE.hpp (interface) and FILE.cpp, and the units it uses
     for (const auto &u : loader.units) {
@@ -281,7 +305,7 @@ TranslateResult Translate(const TranslateOptions &options, std::ostream &err) {
         continue;
       emit::EmitOptions uopts;
       uopts.lineDirectives = options.lineDirectives;
-      uopts.sourceName = UnitDisplayPath(*u);
+      uopts.sourceName = UnitDisplayPath(sources, *u);
       const emit::EmittedUnit ue = emit::EmitUnit(u->checked, sources, uopts);
       const std::string base = LowerCase(u->name);
       if (!WriteFile(outDir / (base + ".hpp"), ue.hpp, err) ||
@@ -307,15 +331,15 @@ TranslateResult Translate(const TranslateOptions &options, std::ostream &err) {
     else
       eopts.runtimeHeaders.push_back(u->checked.runtimeHeader);
   }
-  const std::string programText = emit::EmitProgram(checked, sources, eopts);
-  result.cppText = programText;
+  std::string programText = emit::EmitProgram(checked, sources, eopts);
+  std::string unitTexts; // the units' C++, for the run cache's key
   std::string units = "// " + stem + ": the user units this program uses, compiled with it.\n";
   for (const auto &u : loader.units) {
     if (!u->checked.runtimeHeader.empty())
       continue;
     emit::EmitOptions uopts;
     uopts.lineDirectives = options.lineDirectives;
-    uopts.sourceName = UnitDisplayPath(*u);
+    uopts.sourceName = UnitDisplayPath(sources, *u);
     const emit::EmittedUnit e = emit::EmitUnit(u->checked, sources, uopts);
     const std::string base = LowerCase(u->name);
     if (!WriteFile(outDir / (base + ".hpp"), e.hpp, err) ||
@@ -324,13 +348,18 @@ TranslateResult Translate(const TranslateOptions &options, std::ostream &err) {
       return result;
     }
     units += "#include \"" + base + ".cpp\"\n";
-    result.cppText += e.hpp + e.cpp; // the run cache's key covers the units too
+    unitTexts += e.hpp;
+    unitTexts += e.cpp;
   }
   if (!WriteFile(cppPath, programText, err) ||
       !WriteFile(unitsPath, units, err)) {
     result.status = 2;
     return result;
   }
+  // The run cache's key covers the program and its units (moved, not copied: megabytes for a
+  // large program).
+  result.cppText = std::move(programText);
+  result.cppText += unitTexts;
   result.cppPath = cppPath.string();
   result.unitsPath = unitsPath.string();
 

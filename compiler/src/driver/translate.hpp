@@ -16,6 +16,7 @@ struct TranslateOptions {
   std::string input;   // the .pas path as given
   std::string outDir;  // empty: beside the input
   std::vector<std::string> includeDirs;
+  std::vector<std::string> defines; // -D NAME: conditional symbols for the program and its units
   std::string depfile; // empty: none
   bool lineDirectives = true;
   diag::Format format = diag::Format::Text;

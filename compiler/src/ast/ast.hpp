@@ -711,9 +711,13 @@ struct Module : Node {
   Module(SourceLoc loc, std::shared_ptr<Arena> nodeArena)
       : Node(kKind, loc), arena(std::move(nodeArena)) {}
 
-  // Where this module's nodes live, and sema's tables for it (declared first, so it is
-  // destroyed after every node). Several modules of one translation may share one arena.
+  // Where this module's nodes live (declared first, so it is destroyed after every node).
+  // Several modules of one translation may share one arena.
   std::shared_ptr<Arena> arena;
+  // Where sema puts its side tables for this module: parse::ParseFile hands over the arena
+  // its tokens were in, reset (its pages are faulted in already). Null: `arena`.
+  std::shared_ptr<Arena> table_arena;
+  const std::shared_ptr<Arena> &TableArena() const { return table_arena ? table_arena : arena; }
 
   ModuleKind module_kind = ModuleKind::Program;
   FileId file = SourceLoc::kNoFile;

@@ -200,14 +200,20 @@ std::unique_ptr<ast::Module> Parse(const lex::TokenizedBuffer &tokens,
 
 std::unique_ptr<ast::Module> ParseFile(SourceManager &sources, FileId file,
                                        diag::DiagnosticEngine &diags, const ParseOptions &options) {
-  // The tokens (raw and preprocessed) live in an arena of their own, sized from the file and
-  // gone when the tree is built.
-  Arena tokenMemory(ExpectedTokenBytes(sources.Text(file).size()));
-  lex::TokenizedBuffer tokens = [&] {
-    lex::TokenizedBuffer raw = lex::Lex(sources, file, diags, &tokenMemory);
-    return lex::Preprocess(std::move(raw), sources, diags, options.preprocess);
-  }();
-  auto module = Parse(tokens, diags, options);
+  // The tokens (raw and preprocessed) live in an arena of their own, sized from the file.
+  // Once the tree is built it is reset and handed to the module for sema's side tables,
+  // which so reuse pages that are faulted in and zeroed already.
+  auto scratch = std::make_shared<Arena>(ExpectedTokenBytes(sources.Text(file).size()));
+  std::unique_ptr<ast::Module> module;
+  {
+    lex::TokenizedBuffer tokens = [&] {
+      lex::TokenizedBuffer raw = lex::Lex(sources, file, diags, scratch.get());
+      return lex::Preprocess(std::move(raw), sources, diags, options.preprocess);
+    }();
+    module = Parse(tokens, diags, options);
+  }
+  scratch->Reset();
+  module->table_arena = std::move(scratch);
   module->file = file;
   return module;
 }

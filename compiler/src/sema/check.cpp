@@ -15,14 +15,15 @@ CheckedProgram Check(const ast::Module &module, const SourceManager &sources,
                      diag::DiagnosticEngine &diags, const CheckOptions &options) {
   CheckedProgram out;
   out.module = &module;
-  out.types = std::make_unique<TypeTable>(module.arena);
-  out.symbols = std::make_unique<SymbolTable>(module.arena);
-  // The side tables live in the module's arena, beside the tree they describe.
-  out.exprs = ast::NodeTable<ExprInfo>(module.arena, module.node_count);
-  out.typeOf = ast::NodeTable<const Type *>(module.arena, module.node_count, nullptr);
-  out.declared = ast::NodeMap<std::vector<Symbol *>>(module.arena, module.node_count);
-  out.routines = ast::NodeMap<Routine *>(module.arena, module.node_count);
-  out.withFirstBinding = ast::NodeMap<int>(module.arena, module.node_count);
+  // The side tables live in the module's table arena (the tokens' pages, reused).
+  const std::shared_ptr<Arena> &memory = module.TableArena();
+  out.types = std::make_unique<TypeTable>(memory);
+  out.symbols = std::make_unique<SymbolTable>(memory);
+  out.exprs = ast::NodeTable<ExprInfo>(memory, module.node_count);
+  out.typeOf = ast::NodeTable<const Type *>(memory, module.node_count, nullptr);
+  out.declared = ast::NodeMap<std::vector<Symbol *>>(memory, module.node_count);
+  out.routines = ast::NodeMap<Routine *>(memory, module.node_count);
+  out.withFirstBinding = ast::NodeMap<int>(memory, module.node_count);
   Checker checker(module, sources, diags, options, out);
   checker.run();
   return out;

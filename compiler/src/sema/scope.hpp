@@ -3,6 +3,7 @@
 // names up case-insensitively, innermost first.
 #pragma once
 
+#include <cassert>
 #include <deque>
 #include <memory>
 #include <memory_resource>
@@ -62,11 +63,71 @@ struct Routine {
   Symbol *selfSymbol = nullptr;
 };
 
+// The names of one scope and their symbols, compared as Pascal compares identifiers (ASCII
+// letters in any case). Open addressing: each slot keeps its name's hash, so a probe that
+// misses touches one slot, and the hash folds case itself, so no lower-cased copy is made;
+// Scope::lookup hashes once for the whole chain of scopes. A slot's name is a view of the
+// symbol's own name (symbols never move). (An unordered_map of lower-cased strings was the
+// largest single cost of checking a large program: a lower-cased copy per lookup and a chain
+// of heap nodes per bucket.)
+class NameMap {
+public:
+  struct Key {
+    std::string_view name;
+    std::uint64_t hash;
+  };
+  static Key MakeKey(std::string_view name);
+
+  // `memory`: where the slots live (the SymbolTable's arena); null: the heap.
+  explicit NameMap(std::pmr::memory_resource *memory = nullptr)
+      : slots_(memory ? memory : std::pmr::new_delete_resource()) {}
+
+  Symbol *find(const Key &key) const;
+  Symbol *find(std::string_view name) const { return find(MakeKey(name)); }
+  // Adds name -> s unless the name is there; returns the symbol already there, or null.
+  Symbol *insert(Symbol *s);
+  // Sets the entry of s's name to s (replacing the one there).
+  void assign(Symbol *s);
+
+  // `map[name] = s` sets (name is s's name in any case); `Symbol *p = map[name]` reads.
+  class Entry {
+  public:
+    Entry &operator=(Symbol *s) {
+      assert(MakeKey(s->name).hash == MakeKey(name_).hash && "a symbol goes under its own name");
+      map_.assign(s);
+      return *this;
+    }
+    operator Symbol *() const { return map_.find(name_); }
+
+  private:
+    friend class NameMap;
+    Entry(NameMap &map, std::string_view name) : map_(map), name_(name) {}
+    NameMap &map_;
+    std::string_view name_;
+  };
+  Entry operator[](std::string_view name) { return Entry(*this, name); }
+
+  std::size_t size() const { return size_; }
+  bool empty() const { return size_ == 0; }
+
+private:
+  struct Slot {
+    std::uint64_t hash = 0; // 0: a free slot
+    Symbol *symbol = nullptr;
+    std::string_view name;
+  };
+  std::size_t slotOf(const Key &key) const; // the slot holding key, or the free one for it
+  Slot &slotFor(const Key &key);            // the same, growing first when needed
+  std::pmr::vector<Slot> slots_;            // a power of two, at most half full
+  std::size_t size_ = 0;
+};
+
 struct Scope {
+  explicit Scope(std::pmr::memory_resource *memory = nullptr) : byName(memory) {}
   Scope *parent = nullptr;
   Routine *routine = nullptr; // the routine whose scope this is, null for the module scope
-  std::unordered_map<std::string, Symbol *> byName; // key: lower-cased name
-  std::vector<Symbol *> ordered;                    // declaration order
+  NameMap byName;                // any letter case
+  std::vector<Symbol *> ordered; // declaration order
 
   Symbol *lookupLocal(std::string_view name) const;
   Symbol *lookup(std::string_view name) const;

@@ -70,17 +70,37 @@ std::size_t Arena::BytesUsed() const {
   }
   if (chunks_.empty())
     return 0;
-  return usedInFullChunks_ + (cur_ - reinterpret_cast<std::uintptr_t>(chunks_.back().base));
+  return usedInFullChunks_ + (cur_ - reinterpret_cast<std::uintptr_t>(chunks_[current_].base));
 }
 
-std::size_t Arena::SizeForSource(std::size_t sourceBytes) {
-  return RoundUp(std::max<std::size_t>(sourceBytes * 64, kMinChunk), kHugePage);
-}
-
-void Arena::AddChunk(std::size_t atLeast) {
-  std::size_t size = RoundUp(std::max(nextChunk_, atLeast), kHugePage);
+void Arena::Reset() {
+  if constexpr (kPlain) {
+    for (const auto &[p, sizeAlign] : live_)
+      ::operator delete(p, sizeAlign.first, std::align_val_t{sizeAlign.second});
+    live_.clear();
+    return;
+  }
+  usedInFullChunks_ = 0;
   if (!chunks_.empty())
-    usedInFullChunks_ += cur_ - reinterpret_cast<std::uintptr_t>(chunks_.back().base);
+    Enter(0);
+}
+
+void Arena::Enter(std::size_t chunk) {
+  current_ = chunk;
+  cur_ = reinterpret_cast<std::uintptr_t>(chunks_[chunk].base);
+  end_ = cur_ + chunks_[chunk].size;
+}
+
+void Arena::NextChunk(std::size_t atLeast) {
+  if (!chunks_.empty())
+    usedInFullChunks_ += cur_ - reinterpret_cast<std::uintptr_t>(chunks_[current_].base);
+  // After a Reset the chunks beyond the current one are free: take the next that fits.
+  for (std::size_t i = chunks_.empty() ? 0 : current_ + 1; i < chunks_.size(); ++i)
+    if (chunks_[i].size >= atLeast) {
+      Enter(i);
+      return;
+    }
+  std::size_t size = RoundUp(std::max(nextChunk_, atLeast), kHugePage);
   void *base = nullptr;
   bool mapped = false;
 #if defined(__linux__)
@@ -101,9 +121,8 @@ void Arena::AddChunk(std::size_t atLeast) {
     base = ::operator new(size, std::align_val_t{kHugePage});
   chunks_.push_back(Chunk{base, size, mapped});
   reserved_ += size;
-  cur_ = reinterpret_cast<std::uintptr_t>(base);
-  end_ = cur_ + size;
   nextChunk_ = size * 2;
+  Enter(chunks_.size() - 1);
 }
 
 void *Arena::AllocateSlow(std::size_t bytes, std::size_t align) {
@@ -112,7 +131,7 @@ void *Arena::AllocateSlow(std::size_t bytes, std::size_t align) {
     live_.emplace(p, std::make_pair(std::max<std::size_t>(bytes, 1), align));
     return p;
   }
-  AddChunk(bytes + align);
+  NextChunk(bytes + align);
   void *p = Allocate(bytes, align);
   assert(p != nullptr);
   return p;

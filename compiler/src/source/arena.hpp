@@ -7,7 +7,11 @@
 // - A chunk is mapped with mmap, aligned to 2 MB and marked MADV_HUGEPAGE, so where the kernel
 //   offers transparent huge pages (`enabled` = always or madvise) each 2 MB of it costs one
 //   fault. Reserving address space costs nothing: pages are faulted in only when written, so a
-//   chunk may be sized generously from the input (SizeForSource).
+//   chunk may be sized generously from the input (the parser sizes its arenas from the file).
+// - Reset() makes everything free again but keeps the chunks, whose pages are faulted in and
+//   zeroed already: the tokens' arena is reset after parsing and takes sema's side tables
+//   (zeroing fresh pages was a sixth of a large translation once the faults were gone).
+//   Memory from an arena is not zeroed: whoever allocates initialises.
 // - It is a std::pmr::memory_resource, so standard containers can live in it
 //   (std::pmr::vector<Token>); New<T> constructs one object. Deallocation is a no-op except
 //   for the most recent allocation, which is taken back (a vector growing at the end).
@@ -70,14 +74,14 @@ public:
     return ::new (Allocate(sizeof(T), alignof(T))) T(std::forward<Args>(args)...);
   }
 
-  // Bytes handed out so far (alignment padding included), and address space reserved.
+  // Everything handed out becomes free; the chunks stay for what is allocated next. Nothing
+  // allocated before may be used after (in plain mode it is freed).
+  void Reset();
+
+  // Bytes handed out since construction or Reset (alignment padding included), and address
+  // space reserved.
   std::size_t BytesUsed() const;
   std::size_t BytesReserved() const { return reserved_; }
-
-  // The first chunk for translating `sourceBytes` bytes of Pascal: tokens, tree and tables
-  // take about 40 bytes per source byte (bench/NOTES.md); the chunk is only address space
-  // until it is written, so it is sized with room to spare.
-  static std::size_t SizeForSource(std::size_t sourceBytes);
 
   static constexpr std::size_t kMinChunk = std::size_t{2} << 20; // one huge page
 
@@ -90,7 +94,8 @@ private:
     return this == &other;
   }
   void *AllocateSlow(std::size_t bytes, std::size_t align);
-  void AddChunk(std::size_t atLeast);
+  void NextChunk(std::size_t atLeast); // a later free chunk that fits, or a new one
+  void Enter(std::size_t chunk);
 
   struct Chunk {
     void *base;
@@ -98,8 +103,9 @@ private:
     bool mapped; // from mmap (else from operator new)
   };
   std::vector<Chunk> chunks_;
-  std::uintptr_t cur_ = 0; // next free byte of the current chunk
-  std::uintptr_t end_ = 0; // end of the current chunk
+  std::size_t current_ = 0; // the chunk cur_ is in (when there is one)
+  std::uintptr_t cur_ = 0;  // next free byte of the current chunk
+  std::uintptr_t end_ = 0;  // end of the current chunk
   std::size_t usedInFullChunks_ = 0;
   std::size_t reserved_ = 0;
   std::size_t nextChunk_;

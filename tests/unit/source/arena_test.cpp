@@ -1,5 +1,5 @@
 // Tests of the translation's memory: the Arena (alignment, chunks beyond the first, taking back
-// the last allocation, containers in it), ast::NodeTable (growth, moves that keep the entries,
+// the last allocation, containers in it, Reset), ast::NodeTable (growth, moves that keep the entries,
 // destruction of entries) and WordTable (exact and case-folded lookups).
 #include "ast/node_table.hpp"
 #include "source/arena.hpp"
@@ -101,10 +101,27 @@ TEST(Arena, NewConstructs) {
   EXPECT_TRUE(Aligned(p, alignof(Pair)));
 }
 
-TEST(Arena, SizeForSourceGrowsWithTheInput) {
-  EXPECT_GE(Arena::SizeForSource(0), Arena::kMinChunk);
-  EXPECT_GE(Arena::SizeForSource(1 << 20), std::size_t{32} << 20);
-  EXPECT_EQ(Arena::SizeForSource(1 << 20) % Arena::kMinChunk, 0u);
+TEST(Arena, ResetReusesTheChunks) {
+  Arena arena(1);
+  const std::size_t big = Arena::kMinChunk / 2;
+  void *first = arena.Allocate(big, 16);
+  for (int i = 0; i < 6; ++i) // three chunks' worth
+    static_cast<char *>(arena.Allocate(big, 16))[0] = 1;
+  const std::size_t reserved = arena.BytesReserved();
+  arena.Reset();
+  EXPECT_EQ(arena.BytesUsed(), 0u);
+  void *again = arena.Allocate(big, 16);
+  for (int i = 0; i < 6; ++i) // the same amount again fits in the chunks there are
+    static_cast<char *>(arena.Allocate(big, 16))[0] = 2;
+  if (!Arena::kPlain) { // plain mode has no chunks
+    EXPECT_EQ(arena.BytesReserved(), reserved);
+    EXPECT_EQ(again, first);
+  }
+  // something larger than every chunk still gets one of its own
+  static_cast<char *>(arena.Allocate(Arena::kMinChunk * 5, 16))[Arena::kMinChunk * 5 - 1] = 3;
+  if (!Arena::kPlain) {
+    EXPECT_GT(arena.BytesReserved(), reserved);
+  }
 }
 
 TEST(NodeTable, GrowsAndKeepsEntries) {

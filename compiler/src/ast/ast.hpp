@@ -60,6 +60,63 @@ struct Comment {
   bool same_line = false;
 };
 
+// The comments before a node. Most nodes have none, so the list is one pointer (null when
+// empty) rather than a std::vector in every node: a third of the bytes of a small node
+// (bench/NOTES.md). It reads like a const std::vector<Comment> (and converts to one).
+class CommentList {
+public:
+  using const_iterator = std::vector<Comment>::const_iterator;
+  CommentList() = default;
+  CommentList(std::vector<Comment> comments) { *this = std::move(comments); }
+  CommentList(const CommentList &other)
+      : list_(other.list_ ? std::make_unique<std::vector<Comment>>(*other.list_) : nullptr) {}
+  CommentList(CommentList &&) noexcept = default;
+  CommentList &operator=(const CommentList &other) {
+    if (this != &other)
+      list_ = other.list_ ? std::make_unique<std::vector<Comment>>(*other.list_) : nullptr;
+    return *this;
+  }
+  CommentList &operator=(CommentList &&) noexcept = default;
+  CommentList &operator=(std::vector<Comment> comments) {
+    list_ = comments.empty() ? nullptr
+                             : std::make_unique<std::vector<Comment>>(std::move(comments));
+    return *this;
+  }
+
+  const std::vector<Comment> &vec() const { return list_ ? *list_ : Empty(); }
+  operator const std::vector<Comment> &() const { return vec(); }
+  bool empty() const { return !list_ || list_->empty(); }
+  std::size_t size() const { return list_ ? list_->size() : 0; }
+  const Comment &operator[](std::size_t i) const { return (*list_)[i]; }
+  Comment &operator[](std::size_t i) { return (*list_)[i]; }
+  const Comment &front() const { return list_->front(); }
+  const Comment &back() const { return list_->back(); }
+  const_iterator begin() const { return vec().begin(); }
+  const_iterator end() const { return vec().end(); }
+
+  void push_back(Comment c) { own().push_back(std::move(c)); }
+  template <class It> void insert(const_iterator pos, It first, It last) {
+    if (first == last)
+      return;
+    const auto at = pos - vec().begin();
+    std::vector<Comment> &v = own();
+    v.insert(v.begin() + at, first, last);
+  }
+  void clear() { list_.reset(); }
+
+private:
+  static const std::vector<Comment> &Empty() {
+    static const std::vector<Comment> kEmpty;
+    return kEmpty;
+  }
+  std::vector<Comment> &own() {
+    if (!list_)
+      list_ = std::make_unique<std::vector<Comment>>();
+    return *list_;
+  }
+  std::unique_ptr<std::vector<Comment>> list_;
+};
+
 // An identifier occurrence: spelling as written and where.
 struct Ident {
   std::string name;
@@ -75,8 +132,8 @@ struct Node {
 
   const NodeKind kind;
   SourceLoc loc;
-  std::uint32_t id = 0;                  // unique within its Module, assigned by the parser
-  std::vector<Comment> leading_comments; // comments between the previous token and this node
+  std::uint32_t id = 0;        // unique within its Module, assigned by the parser
+  CommentList leading_comments; // comments between the previous token and this node
 };
 
 struct Decl : Node {

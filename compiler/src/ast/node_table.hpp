@@ -109,9 +109,9 @@ private:
 // routine's sema record, a with statement's first binding), with the part of
 // std::unordered_map's interface sema and the emitter use: m[id] = v, find(id) / end(),
 // count(id), iteration over the entries as `[id, value]` (in the order they were added).
-// A dense index by node id (4 bytes a node, in the arena) points into a compact entry list:
-// a lookup is two loads, no hashing and no chain of heap nodes (those lookups were a tenth of
-// a large translation's time, cache misses mostly).
+// The entries sit in one compact list; an open-addressing index of node ids points into it:
+// no heap node per entry (those lookups, cache misses mostly, were a tenth of a large
+// translation's time with std::unordered_map), and no index over every node of the module.
 template <class V> class NodeMap {
 public:
   struct Entry {
@@ -121,30 +121,24 @@ public:
   using iterator = Entry *;
   using const_iterator = const Entry *;
 
-  NodeMap() = default;
-  // `nodes`: the module's node count (ids beyond it grow the index); `memory` null: the heap.
-  NodeMap(std::shared_ptr<std::pmr::memory_resource> memory, std::size_t nodes)
-      : index_(std::move(memory), nodes, 0u) {}
-
   V &operator[](std::uint32_t id) {
     if (Entry *e = find(id); e != end())
       return e->second;
-    index_.resize(static_cast<std::size_t>(id) + 1, 0u);
+    if ((entries_.size() + 1) * 2 > slots_.size())
+      rehash(slots_.empty() ? 16 : slots_.size() * 2);
+    slots_[freeSlot(id)] = Slot{id + 1, static_cast<std::uint32_t>(entries_.size())};
     entries_.push_back(Entry{id, V()});
-    index_[id] = static_cast<std::uint32_t>(entries_.size());
     return entries_.back().second;
   }
   iterator find(std::uint32_t id) {
-    if (id >= index_.size() || index_[id] == 0)
-      return end();
-    return entries_.data() + (index_[id] - 1);
+    const std::uint32_t at = position(id);
+    return at == kNone ? end() : entries_.data() + at;
   }
   const_iterator find(std::uint32_t id) const {
-    if (id >= index_.size() || index_[id] == 0)
-      return end();
-    return entries_.data() + (index_[id] - 1);
+    const std::uint32_t at = position(id);
+    return at == kNone ? end() : entries_.data() + at;
   }
-  std::size_t count(std::uint32_t id) const { return find(id) == end() ? 0 : 1; }
+  std::size_t count(std::uint32_t id) const { return position(id) == kNone ? 0 : 1; }
   std::size_t size() const { return entries_.size(); }
   bool empty() const { return entries_.empty(); }
   iterator begin() { return entries_.data(); }
@@ -153,8 +147,38 @@ public:
   const_iterator end() const { return entries_.data() + entries_.size(); }
 
 private:
-  NodeTable<std::uint32_t> index_; // node id -> 1 + position in entries_, 0: none
-  std::vector<Entry> entries_;     // in the order they were added (few: on the heap)
+  static constexpr std::uint32_t kNone = UINT32_MAX;
+  struct Slot {
+    std::uint32_t key = 0; // id + 1; 0: free
+    std::uint32_t at = 0;  // position in entries_
+  };
+  std::size_t first(std::uint32_t id) const {
+    return (id * 0x9E3779B1u) & (slots_.size() - 1);
+  }
+  std::uint32_t position(std::uint32_t id) const {
+    if (slots_.empty())
+      return kNone;
+    for (std::size_t i = first(id);; i = (i + 1) & (slots_.size() - 1)) {
+      if (slots_[i].key == id + 1)
+        return slots_[i].at;
+      if (slots_[i].key == 0)
+        return kNone;
+    }
+  }
+  std::size_t freeSlot(std::uint32_t id) const {
+    std::size_t i = first(id);
+    while (slots_[i].key != 0)
+      i = (i + 1) & (slots_.size() - 1);
+    return i;
+  }
+  void rehash(std::size_t size) {
+    slots_.assign(size, Slot{});
+    for (std::uint32_t at = 0; at < entries_.size(); ++at)
+      slots_[freeSlot(entries_[at].first)] = Slot{entries_[at].first + 1, at};
+  }
+
+  std::vector<Slot> slots_;    // a power of two, at most half full
+  std::vector<Entry> entries_; // in the order they were added
 };
 
 } // namespace roopc::ast

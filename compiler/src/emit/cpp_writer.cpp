@@ -6,12 +6,18 @@
 #include <cctype>
 #include <string>
 
+#include "source/arena.hpp"
 #include "source/word_table.hpp"
 
 namespace roopc::emit {
 
 CppWriter::CppWriter(std::string fileName, bool lineDirectives)
     : file_(std::move(fileName)), lineDirectives_(lineDirectives) {}
+
+void CppWriter::reserve(std::size_t bytes) {
+  out_.reserve(bytes);
+  AdviseHugePages(out_.data(), out_.capacity());
+}
 
 void CppWriter::newline() {
   out_ += '\n';

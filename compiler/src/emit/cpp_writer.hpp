@@ -36,8 +36,8 @@ public:
   // Writes a line with no indentation (preprocessor lines such as #include).
   void raw(std::string_view text);
 
-  // Room for `bytes` of output before the text has to grow.
-  void reserve(std::size_t bytes) { out_.reserve(bytes); }
+  // Room for `bytes` of output before the text has to grow (in huge pages when it is large).
+  void reserve(std::size_t bytes);
   int depth() const { return depth_; }
   const std::string &str() const { return out_; }
   std::string take() { return std::move(out_); }

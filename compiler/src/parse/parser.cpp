@@ -123,12 +123,10 @@ void Parser::SyncDeclaration() {
   }
 }
 
-Parser::DepthGuard::DepthGuard(Parser &p) : p_(p) {
-  ++p_.depth_;
-  ok_ = p_.depth_ <= p_.options_.max_depth;
-  if (!ok_ && !p_.depth_reported_) {
-    p_.depth_reported_ = true;
-    p_.Error(p_.Loc(), DiagId::nesting_too_deep, p_.options_.max_depth);
+void Parser::TooDeep() {
+  if (!depth_reported_) {
+    depth_reported_ = true;
+    Error(Loc(), DiagId::nesting_too_deep, options_.max_depth);
   }
 }
 

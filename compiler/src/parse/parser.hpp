@@ -83,7 +83,10 @@ public:
   // Bounded recursion: the guard reports nesting_too_deep once and marks itself failed.
   class DepthGuard {
   public:
-    explicit DepthGuard(Parser &p);
+    explicit DepthGuard(Parser &p) : p_(p), ok_(++p.depth_ <= p.options_.max_depth) {
+      if (!ok_)
+        p_.TooDeep(); // inline: a guard is made for every nested construct
+    }
     ~DepthGuard() { --p_.depth_; }
     DepthGuard(const DepthGuard &) = delete;
     DepthGuard &operator=(const DepthGuard &) = delete;
@@ -180,6 +183,7 @@ public:
   const ParseOptions &options_;
 
 private:
+  void TooDeep(); // reports nesting_too_deep once
   std::shared_ptr<Arena> arena_; // the nodes' memory (ParseOptions::arena or a new one)
   std::size_t pos_ = 0;
   std::size_t last_error_pos_ = SIZE_MAX;

@@ -21,9 +21,6 @@ CheckedProgram Check(const ast::Module &module, const SourceManager &sources,
   out.symbols = std::make_unique<SymbolTable>(memory);
   out.exprs = ast::NodeTable<ExprInfo>(memory, module.node_count);
   out.typeOf = ast::NodeTable<const Type *>(memory, module.node_count, nullptr);
-  out.declared = ast::NodeMap<std::vector<Symbol *>>(memory, module.node_count);
-  out.routines = ast::NodeMap<Routine *>(memory, module.node_count);
-  out.withFirstBinding = ast::NodeMap<int>(memory, module.node_count);
   Checker checker(module, sources, diags, options, out);
   checker.run();
   return out;

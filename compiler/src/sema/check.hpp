@@ -54,23 +54,28 @@ enum class RefKind : std::uint8_t {
   ConstArray,     // [a, b, ...] passed for an `array of const` (type: that open array)
 };
 
+// One per node of the tree (CheckedProgram::exprs): the largest table of a translation, so the
+// fields are ordered by size (pointers, ints, then the small ones), which keeps it at 80 bytes
+// instead of 96 with padding between them (bench/NOTES.md).
 struct ExprInfo {
   const Type *type = nullptr;      // the TP type; null until checked
   Boxed<ConstValue> value;         // set for constant expressions (boxed.hpp: why not optional)
-  RefKind ref = RefKind::Value;
-  bool assignable = false;         // a variable reference (may be the target of := or var)
   Symbol *symbol = nullptr;
   Routine *routine = nullptr;
   const BuiltinInfo *builtin = nullptr;
-  int withBinding = -1;            // index into CheckedProgram::withBindings
-  int fieldIndex = -1;             // Field/WithField: index into the record's fields
-  // Set on arguments and assignment sources: the conversion applied to reach the target type.
-  Conversion conversion = Conversion::None;
+  // Set on arguments and assignment sources (with `conversion` below): the type the
+  // conversion reaches.
   const Type *convertedTo = nullptr;
   // MethodCall: the method; staticOwner is set for a call bound at compile time to the
   // ancestor's implementation (T.M or inherited M).
   const Method *method = nullptr;
   const Type *staticOwner = nullptr;
+  int withBinding = -1;            // index into CheckedProgram::withBindings
+  int fieldIndex = -1;             // Field/WithField: index into the record's fields
+  // Set on arguments and assignment sources: the conversion applied to reach the target type.
+  Conversion conversion = Conversion::None;
+  RefKind ref = RefKind::Value;
+  bool assignable = false;         // a variable reference (may be the target of := or var)
   // A procedural value of a parameterless type, called where it stands (TP calls `F` in
   // `x := F + 1`, `Writeln(F)`, `Rec.Handler;`): the node is emitted as itself followed by
   // `()`; `type` is then the function's result (Void for a procedure).

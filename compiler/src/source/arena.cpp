@@ -42,6 +42,18 @@ void *MapAligned(std::size_t size) {
 
 } // namespace
 
+void AdviseHugePages(void *p, std::size_t bytes) {
+#if defined(__linux__)
+  const auto start = RoundUp(reinterpret_cast<std::uintptr_t>(p), kHugePage);
+  const auto end = (reinterpret_cast<std::uintptr_t>(p) + bytes) / kHugePage * kHugePage;
+  if (end > start)
+    madvise(reinterpret_cast<void *>(start), end - start, MADV_HUGEPAGE);
+#else
+  (void)p;
+  (void)bytes;
+#endif
+}
+
 Arena::Arena(std::size_t expected)
     : nextChunk_(RoundUp(std::max(expected, kMinChunk), kHugePage)) {}
 

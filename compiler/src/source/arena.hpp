@@ -113,4 +113,9 @@ private:
   std::unordered_map<void *, std::pair<std::size_t, std::size_t>> live_;
 };
 
+// Asks for transparent huge pages on the whole 2 MB pages inside [p, p + bytes): for a large
+// buffer that is not in an arena (the generated C++ text), one fault per 2 MB instead of 512.
+// Nothing happens where the kernel does not offer them or the range holds no whole huge page.
+void AdviseHugePages(void *p, std::size_t bytes);
+
 } // namespace roopc

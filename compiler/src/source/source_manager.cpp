@@ -86,13 +86,6 @@ const SourceManager::File *SourceManager::Lookup(FileId file) const {
   return file < files_.size() ? files_[file].get() : nullptr;
 }
 
-std::string_view SourceManager::Text(FileId file) const {
-  const File *f = Lookup(file);
-  if (f == nullptr)
-    return {};
-  return std::string_view(f->bytes).substr(0, f->text_size);
-}
-
 const std::string &SourceManager::Name(FileId file) const {
   static const std::string kUnknown = "<unknown>";
   const File *f = Lookup(file);

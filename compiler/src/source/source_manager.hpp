@@ -26,7 +26,13 @@ public:
   FileId AddBuffer(std::string name, std::string bytes);
 
   // The text the lexer reads: the file's bytes up to (not including) the first Ctrl-Z.
-  std::string_view Text(FileId file) const;
+  // Inline: every token's spelling is a view of it.
+  std::string_view Text(FileId file) const {
+    if (file >= files_.size())
+      return {};
+    const File &f = *files_[file];
+    return std::string_view(f.bytes.data(), f.text_size);
+  }
   // The name the file was added under (the path as given).
   const std::string &Name(FileId file) const;
   // The name generated code gives the file (`#line`): set by the driver to a path that does

@@ -1,6 +1,6 @@
 // Tests of the translation's memory: the Arena (alignment, chunks beyond the first, taking back
 // the last allocation, containers in it, Reset), ast::NodeTable (growth, moves that keep the entries,
-// destruction of entries) and WordTable (exact and case-folded lookups).
+// destruction of entries), ast::NodeMap and WordTable (exact and case-folded lookups).
 #include "ast/node_table.hpp"
 #include "source/arena.hpp"
 #include "source/word_table.hpp"
@@ -156,6 +156,29 @@ TEST(NodeTable, MovesTakeTheStorageAndOutliveTheirOwner) {
 TEST(NodeTable, OnTheHeapWithoutAnArena) {
   ast::NodeTable<double> t(nullptr, 4, 1.5);
   EXPECT_EQ(t[3], 1.5);
+}
+
+TEST(NodeMap, SetsFindsAndIteratesInOrder) {
+  ast::NodeMap<std::string> m;
+  EXPECT_TRUE(m.empty());
+  EXPECT_EQ(m.find(3), m.end());
+  for (std::uint32_t id = 0; id < 1000; ++id)
+    m[id * 7 + 1] = std::to_string(id);
+  EXPECT_EQ(m.size(), 1000u);
+  EXPECT_EQ(m.count(8), 1u);
+  EXPECT_EQ(m.count(9), 0u);
+  ASSERT_NE(m.find(7 * 500 + 1), m.end());
+  EXPECT_EQ(m.find(7 * 500 + 1)->second, "500");
+  m[1] += "!"; // an existing entry
+  EXPECT_EQ(m.size(), 1000u);
+  std::uint32_t expect = 0;
+  for (const auto &[id, text] : m) { // the order they were added
+    EXPECT_EQ(id, expect * 7 + 1);
+    EXPECT_EQ(text, std::to_string(expect) + (expect == 0 ? "!" : ""));
+    ++expect;
+  }
+  const ast::NodeMap<std::string> &c = m;
+  EXPECT_EQ(c.find(0), c.end());
 }
 
 TEST(WordTable, FindsExactWords) {

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <charconv>
 #include <string>
 
 #include "source/arena.hpp"
@@ -30,7 +31,12 @@ void CppWriter::setSourceLine(int line, std::string_view file) {
   if (!lineDirectives_ || line <= 0 || (line == mapped_ && name == mappedFile_))
     return;
   mappedFile_ = name;
-  out_ += "#line " + std::to_string(line) + " \"";
+  char digits[16];
+  const auto [end, ec] = std::to_chars(digits, digits + sizeof digits, line);
+  (void)ec; // an int always fits
+  out_ += "#line ";
+  out_.append(digits, end);
+  out_ += " \"";
   for (char c : name) {
     if (c == '"' || c == '\\')
       out_ += '\\';
@@ -53,9 +59,11 @@ void CppWriter::raw(std::string_view text) {
 }
 
 void CppWriter::open(std::string_view text) {
-  std::string s(text);
-  s += text.empty() ? "{" : " {";
-  line(s);
+  // as line(text + " {"), without a temporary string
+  out_.append(static_cast<std::size_t>(depth_) * 2, ' ');
+  out_ += text;
+  out_ += text.empty() ? "{" : " {";
+  newline();
   ++depth_;
 }
 
@@ -66,9 +74,11 @@ void CppWriter::dedent() {
 
 void CppWriter::close(std::string_view suffix) {
   dedent();
-  std::string s = "}";
-  s += suffix;
-  line(s);
+  // as line("}" + suffix), without a temporary string
+  out_.append(static_cast<std::size_t>(depth_) * 2, ' ');
+  out_ += '}';
+  out_ += suffix;
+  newline();
 }
 
 void CppWriter::blank() {

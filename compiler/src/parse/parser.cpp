@@ -27,7 +27,9 @@ Parser::Parser(const lex::TokenizedBuffer &tokens, diag::DiagnosticEngine &diags
                const ParseOptions &options)
     : tokens_(tokens), diags_(diags), options_(options),
       arena_(options.arena ? options.arena
-                           : std::make_shared<Arena>(ExpectedTreeBytes(tokens.tokens().size()))) {
+                           : std::make_shared<Arena>(ExpectedTreeBytes(tokens.tokens().size()))),
+      tokens_begin_(tokens.tokens().data()), token_count_(tokens.tokens().size()),
+      last_(tokens.tokens().empty() ? &eof_ : &tokens.tokens().back()) {
   const auto &toks = tokens.tokens();
   for (std::size_t i = 0; i < toks.size(); ++i)
     if (toks[i].trivia_begin != toks[i].trivia_end)

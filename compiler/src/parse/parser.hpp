@@ -32,10 +32,7 @@ public:
     if (diags_.LimitReached())
       return eof_;
     const std::size_t i = pos_ + ahead;
-    const auto &toks = tokens_.tokens();
-    if (i >= toks.size())
-      return toks.empty() ? eof_ : toks.back();
-    return toks[i];
+    return i < token_count_ ? tokens_begin_[i] : *last_;
   }
   TokenKind Kind(std::size_t ahead = 0) const { return Tok(ahead).kind; }
   bool At(TokenKind kind) const { return Kind() == kind; }
@@ -185,6 +182,9 @@ public:
 private:
   void TooDeep(); // reports nesting_too_deep once
   std::shared_ptr<Arena> arena_; // the nodes' memory (ParseOptions::arena or a new one)
+  const Token *tokens_begin_;  // tokens_.tokens(), which does not change while parsing
+  std::size_t token_count_;
+  const Token *last_;          // what Tok gives past the end: the last token (or eof_)
   std::size_t pos_ = 0;
   std::size_t last_error_pos_ = SIZE_MAX;
   unsigned depth_ = 0;

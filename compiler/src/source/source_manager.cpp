@@ -1,59 +1,96 @@
-// The SourceManager: reads files as bytes, cuts them at Ctrl-Z, indexes line starts (CRLF, LF
+// The SourceManager: reads (or, when large, maps) files as bytes, cuts them at Ctrl-Z, indexes line starts (CRLF, LF
 // and lone CR all end a line) and maps byte offsets to 1-based line and column.
 #include "source/source_manager.hpp"
 
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
-#include <fstream>
+
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 namespace roopc {
 
+namespace {
+
+// Files from this size on are mapped rather than read (below it a read costs no more).
+constexpr std::size_t kMapFrom = 64 * 1024;
+
+} // namespace
+
+SourceManager::File::~File() {
+  if (mapping != nullptr)
+    munmap(mapping, mapping_size);
+}
+
 std::optional<FileId> SourceManager::AddFile(const std::string &path, std::string *error) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
+  const int fd = open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) {
     if (error != nullptr)
       *error = std::strerror(errno);
     return std::nullopt;
   }
-  // One read of the size the file has (a stream copy grew its buffer step by step: a tenth
-  // of the page faults of a large translation), then whatever more there is (a pipe).
-  std::string bytes;
-  in.seekg(0, std::ios::end);
-  const std::streamoff size = in.tellg();
-  in.seekg(0, std::ios::beg);
-  if (!in || size < 0) {
-    in.clear();
-    in.seekg(0, std::ios::beg);
-    in.clear();
-  } else if (size > 0) {
-    bytes.resize(static_cast<std::size_t>(size));
-    in.read(bytes.data(), size);
-    bytes.resize(static_cast<std::size_t>(in.gcount()));
+  auto file = std::make_unique<File>();
+  file->name = path;
+  struct stat st {};
+  if (fstat(fd, &st) == 0 && S_ISREG(st.st_mode) &&
+      static_cast<std::size_t>(st.st_size) >= kMapFrom) {
+    // The page cache's pages themselves, mapped in one call (MAP_POPULATE: no fault each).
+    const auto size = static_cast<std::size_t>(st.st_size);
+    void *m = mmap(nullptr, size, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
+    if (m != MAP_FAILED) {
+      file->mapping = m;
+      file->mapping_size = size;
+      file->data = static_cast<const char *>(m);
+      file->size = size;
+      close(fd);
+      return Add(std::move(file));
+    }
   }
+  // Small files, pipes, and what cannot be mapped: read, in chunks of the size there is.
+  std::string &bytes = file->owned;
+  if (S_ISREG(st.st_mode) && st.st_size > 0)
+    bytes.reserve(static_cast<std::size_t>(st.st_size));
   char chunk[65536];
-  while (in && !in.eof()) {
-    in.read(chunk, sizeof chunk);
-    bytes.append(chunk, static_cast<std::size_t>(in.gcount()));
+  while (true) {
+    const ssize_t n = read(fd, chunk, sizeof chunk);
+    if (n < 0 && errno == EINTR)
+      continue;
+    if (n < 0) {
+      if (error != nullptr)
+        *error = std::strerror(errno);
+      close(fd);
+      return std::nullopt;
+    }
+    if (n == 0)
+      break;
+    bytes.append(chunk, static_cast<std::size_t>(n));
   }
-  if (in.bad()) {
-    if (error != nullptr)
-      *error = "read error";
-    return std::nullopt;
-  }
-  return AddBuffer(path, std::move(bytes));
+  close(fd);
+  file->data = bytes.data();
+  file->size = bytes.size();
+  return Add(std::move(file));
 }
 
 FileId SourceManager::AddBuffer(std::string name, std::string bytes) {
   auto file = std::make_unique<File>();
   file->name = std::move(name);
-  file->bytes = std::move(bytes);
+  file->owned = std::move(bytes);
+  file->data = file->owned.data();
+  file->size = file->owned.size();
+  return Add(std::move(file));
+}
+
+FileId SourceManager::Add(std::unique_ptr<File> file) {
   // A file offset must fit a SourceLoc's 32 bits; larger files are cut (and will fail to
   // parse at the cut, which is a diagnostic, not a crash).
-  if (file->bytes.size() > UINT32_MAX - 1)
-    file->bytes.resize(UINT32_MAX - 1);
-  std::size_t ctrl_z = file->bytes.find('\x1A');
-  file->text_size = ctrl_z == std::string::npos ? file->bytes.size() : ctrl_z;
+  file->size = std::min<std::size_t>(file->size, UINT32_MAX - 1);
+  const void *ctrl_z = std::memchr(file->data, '\x1A', file->size);
+  file->text_size = ctrl_z == nullptr
+                        ? file->size
+                        : static_cast<std::size_t>(static_cast<const char *>(ctrl_z) - file->data);
   IndexLines(*file);
   files_.push_back(std::move(file));
   return static_cast<FileId>(files_.size() - 1);
@@ -62,8 +99,8 @@ FileId SourceManager::AddBuffer(std::string name, std::string bytes) {
 void SourceManager::IndexLines(File &file) {
   file.line_starts.reserve(file.text_size / 16 + 2); // about 20 bytes a line in Pascal
   file.line_starts.push_back(0);
-  const std::string &b = file.bytes;
-  const char *text = b.data();
+  const char *b = file.data;
+  const char *text = b;
   if (std::memchr(text, '\r', file.text_size) == nullptr) {
     // LF only (the usual case): memchr finds each line end.
     for (const char *p = text, *end = text + file.text_size;
@@ -139,9 +176,9 @@ std::string_view SourceManager::GetLine(FileId file, std::uint32_t line) const {
     return {};
   std::size_t begin = f->line_starts[line - 1];
   std::size_t end = begin;
-  while (end < f->text_size && f->bytes[end] != '\r' && f->bytes[end] != '\n')
+  while (end < f->text_size && f->data[end] != '\r' && f->data[end] != '\n')
     ++end;
-  return std::string_view(f->bytes).substr(begin, end - begin);
+  return std::string_view(f->data + begin, end - begin);
 }
 
 std::string_view SourceManager::GetLineText(SourceLoc loc) const {

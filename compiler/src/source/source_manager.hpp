@@ -31,7 +31,7 @@ public:
     if (file >= files_.size())
       return {};
     const File &f = *files_[file];
-    return std::string_view(f.bytes.data(), f.text_size);
+    return std::string_view(f.data, f.text_size);
   }
   // The name the file was added under (the path as given).
   const std::string &Name(FileId file) const;
@@ -54,9 +54,19 @@ public:
 
 private:
   struct File {
+    File() = default;
+    File(const File &) = delete;
+    File &operator=(const File &) = delete;
+    ~File();
     std::string name;
     std::string display_name; // empty: name
-    std::string bytes;
+    // The bytes: `owned`, or a read-only mapping of the file (a large file is mapped, not
+    // copied: reading 1.3 MB cost a twentieth of a translation in faults and copying).
+    std::string owned;
+    const char *data = nullptr;
+    std::size_t size = 0;
+    void *mapping = nullptr;
+    std::size_t mapping_size = 0;
     std::size_t text_size = 0;              // bytes before the first Ctrl-Z
     std::vector<std::uint32_t> line_starts; // offset of the first byte of each line
     // The line (0-based) GetLineCol found last: the emitter asks about locations in source
@@ -65,6 +75,7 @@ private:
     mutable std::uint32_t last_line = 0;
   };
   static void IndexLines(File &file);
+  FileId Add(std::unique_ptr<File> file); // cuts at Ctrl-Z, indexes the lines
   const File *Lookup(FileId file) const;
 
   std::vector<std::unique_ptr<File>> files_;

@@ -19,7 +19,9 @@ CheckedProgram Check(const ast::Module &module, const SourceManager &sources,
   const std::shared_ptr<Arena> &memory = module.TableArena();
   out.types = std::make_unique<TypeTable>(memory);
   out.symbols = std::make_unique<SymbolTable>(memory);
-  out.exprs = ast::NodeTable<ExprInfo>(memory, module.node_count);
+  ExprInfo blank; // every entry keeps its constant value in the table arena too
+  blank.value.use_memory(memory.get());
+  out.exprs = ast::NodeTable<ExprInfo>(memory, module.node_count, blank);
   out.typeOf = ast::NodeTable<const Type *>(memory, module.node_count, nullptr);
   Checker checker(module, sources, diags, options, out);
   checker.run();

@@ -1,7 +1,9 @@
 // Tests of the translation's memory: the Arena (alignment, chunks beyond the first, taking back
 // the last allocation, containers in it, Reset), ast::NodeTable (growth, moves that keep the entries,
-// destruction of entries), ast::NodeMap and WordTable (exact and case-folded lookups).
+// destruction of entries), ast::NodeMap, sema::Boxed in an arena and WordTable (exact and
+// case-folded lookups).
 #include "ast/node_table.hpp"
+#include "sema/boxed.hpp"
 #include "source/arena.hpp"
 #include "source/word_table.hpp"
 
@@ -179,6 +181,33 @@ TEST(NodeMap, SetsFindsAndIteratesInOrder) {
   }
   const ast::NodeMap<std::string> &c = m;
   EXPECT_EQ(c.find(0), c.end());
+}
+
+TEST(Boxed, KeepsItsValuesInItsResource) {
+  Arena arena;
+  const std::size_t before = arena.BytesUsed();
+  sema::Boxed<std::string> b;
+  b.use_memory(&arena);
+  EXPECT_FALSE(b);
+  b = std::string(50, 'a'); // built in the arena
+  ASSERT_TRUE(b.has_value());
+  EXPECT_EQ(b->size(), 50u);
+  if (!Arena::kPlain) {
+    EXPECT_GT(arena.BytesUsed(), before);
+  }
+  sema::Boxed<std::string> copy = b; // a copy keeps the resource
+  *copy += "b";
+  EXPECT_EQ(b->size(), 50u);
+  EXPECT_EQ(copy->size(), 51u);
+  sema::Boxed<std::string> heap(std::string("heap")); // no resource: the heap
+  copy = std::move(heap); // different resources: the value is copied into copy's arena
+  EXPECT_EQ(*copy, "heap");
+  std::optional<std::string> o = copy;
+  EXPECT_EQ(o.value_or(""), "heap");
+  copy = std::nullopt;
+  EXPECT_FALSE(copy.has_value());
+  b.reset();
+  EXPECT_EQ(b.value_or(std::string("none")), "none");
 }
 
 TEST(WordTable, FindsExactWords) {

@@ -65,6 +65,11 @@ public:
   const T *begin() const { return data_; }
   const T *end() const { return data_ + size_; }
 
+  // Room for `capacity` entries without moving them.
+  void reserve(std::size_t capacity) {
+    if (capacity > capacity_)
+      grow(capacity);
+  }
   // Grows to `size` entries, the new ones copies of `value` (a table never shrinks).
   void resize(std::size_t size, const T &value = T()) {
     if (size <= size_)
@@ -111,7 +116,9 @@ private:
 // count(id), iteration over the entries as `[id, value]` (in the order they were added).
 // The entries sit in one compact list; an open-addressing index of node ids points into it:
 // no heap node per entry (those lookups, cache misses mostly, were a tenth of a large
-// translation's time with std::unordered_map), and no index over every node of the module.
+// translation's time with std::unordered_map). Both live in a memory resource (sema passes
+// the module's table arena, with room for the entries it expects), like NodeTable, and a
+// move takes them over.
 template <class V> class NodeMap {
 public:
   struct Entry {
@@ -121,30 +128,38 @@ public:
   using iterator = Entry *;
   using const_iterator = const Entry *;
 
+  NodeMap() = default;
+  // Room for about `expected` entries in `memory` (null: the heap).
+  NodeMap(std::shared_ptr<std::pmr::memory_resource> memory, std::size_t expected)
+      : memory_(memory), entries_(memory), slots_(memory) {
+    entries_.reserve(expected);
+    rehash(SlotsFor(expected));
+  }
+
   V &operator[](std::uint32_t id) {
     if (Entry *e = find(id); e != end())
       return e->second;
-    if ((entries_.size() + 1) * 2 > slots_.size())
+    if ((size_ + 1) * 2 > slots_.size())
       rehash(slots_.empty() ? 16 : slots_.size() * 2);
-    slots_[freeSlot(id)] = Slot{id + 1, static_cast<std::uint32_t>(entries_.size())};
-    entries_.push_back(Entry{id, V()});
-    return entries_.back().second;
+    slots_[freeSlot(id)] = Slot{id + 1, static_cast<std::uint32_t>(size_)};
+    entries_.resize(size_ + 1, Entry{id, V()});
+    return entries_[size_++].second;
   }
   iterator find(std::uint32_t id) {
     const std::uint32_t at = position(id);
-    return at == kNone ? end() : entries_.data() + at;
+    return at == kNone ? end() : entries_.begin() + at;
   }
   const_iterator find(std::uint32_t id) const {
     const std::uint32_t at = position(id);
-    return at == kNone ? end() : entries_.data() + at;
+    return at == kNone ? end() : entries_.begin() + at;
   }
   std::size_t count(std::uint32_t id) const { return position(id) == kNone ? 0 : 1; }
-  std::size_t size() const { return entries_.size(); }
-  bool empty() const { return entries_.empty(); }
-  iterator begin() { return entries_.data(); }
-  iterator end() { return entries_.data() + entries_.size(); }
-  const_iterator begin() const { return entries_.data(); }
-  const_iterator end() const { return entries_.data() + entries_.size(); }
+  std::size_t size() const { return size_; }
+  bool empty() const { return size_ == 0; }
+  iterator begin() { return entries_.begin(); }
+  iterator end() { return entries_.begin() + size_; }
+  const_iterator begin() const { return entries_.begin(); }
+  const_iterator end() const { return entries_.begin() + size_; }
 
 private:
   static constexpr std::uint32_t kNone = UINT32_MAX;
@@ -152,6 +167,12 @@ private:
     std::uint32_t key = 0; // id + 1; 0: free
     std::uint32_t at = 0;  // position in entries_
   };
+  static std::size_t SlotsFor(std::size_t entries) {
+    std::size_t n = 16;
+    while (n < entries * 2)
+      n *= 2;
+    return n;
+  }
   std::size_t first(std::uint32_t id) const {
     return (id * 0x9E3779B1u) & (slots_.size() - 1);
   }
@@ -171,14 +192,16 @@ private:
       i = (i + 1) & (slots_.size() - 1);
     return i;
   }
-  void rehash(std::size_t size) {
-    slots_.assign(size, Slot{});
-    for (std::uint32_t at = 0; at < entries_.size(); ++at)
+  void rehash(std::size_t slots) {
+    slots_ = NodeTable<Slot>(memory_, slots, Slot{});
+    for (std::uint32_t at = 0; at < size_; ++at)
       slots_[freeSlot(entries_[at].first)] = Slot{entries_[at].first + 1, at};
   }
 
-  std::vector<Slot> slots_;    // a power of two, at most half full
-  std::vector<Entry> entries_; // in the order they were added
+  std::shared_ptr<std::pmr::memory_resource> memory_;
+  NodeTable<Entry> entries_; // [0, size_) in the order they were added
+  NodeTable<Slot> slots_;    // a power of two, at most half full
+  std::size_t size_ = 0;
 };
 
 } // namespace roopc::ast

@@ -23,6 +23,11 @@ CheckedProgram Check(const ast::Module &module, const SourceManager &sources,
   blank.value.use_memory(memory.get());
   out.exprs = ast::NodeTable<ExprInfo>(memory, module.node_count, blank);
   out.typeOf = ast::NodeTable<const Type *>(memory, module.node_count, nullptr);
+  // Room for about one declaration in ten nodes (the benchmark: one in eleven), fewer routines
+  // and with statements; more only grows them.
+  out.declared = ast::NodeMap<std::vector<Symbol *>>(memory, module.node_count / 8 + 16);
+  out.routines = ast::NodeMap<Routine *>(memory, module.node_count / 32 + 16);
+  out.withFirstBinding = ast::NodeMap<int>(memory, module.node_count / 128 + 16);
   Checker checker(module, sources, diags, options, out);
   checker.run();
   return out;

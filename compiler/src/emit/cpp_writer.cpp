@@ -30,17 +30,22 @@ void CppWriter::setSourceLine(int line, std::string_view file) {
   const std::string_view name = file.empty() ? std::string_view(file_) : file;
   if (!lineDirectives_ || line <= 0 || (line == mapped_ && name == mappedFile_))
     return;
-  mappedFile_ = name;
+  if (name != mappedFile_)
+    mappedFile_ = name;
   char digits[16];
   const auto [end, ec] = std::to_chars(digits, digits + sizeof digits, line);
   (void)ec; // an int always fits
   out_ += "#line ";
   out_.append(digits, end);
   out_ += " \"";
-  for (char c : name) {
-    if (c == '"' || c == '\\')
-      out_ += '\\';
-    out_ += c;
+  if (name.find_first_of("\"\\") == std::string_view::npos) {
+    out_ += name; // the usual file name: nothing to escape
+  } else {
+    for (char c : name) {
+      if (c == '"' || c == '\\')
+        out_ += '\\';
+      out_ += c;
+    }
   }
   out_ += "\"\n";
   mapped_ = line;

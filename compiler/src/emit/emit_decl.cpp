@@ -127,9 +127,9 @@ void Emitter::at(SourceLoc loc) {
   lastLine_ = lineOf(loc);
   lastFile_ = loc.file;
   if (loc.file == m.file)
-    w_.setSourceLine(lineOf(loc));
+    w_.setSourceLine(lastLine_);
   else
-    w_.setSourceLine(lineOf(loc), sources_.DisplayName(loc.file));
+    w_.setSourceLine(lastLine_, sources_.DisplayName(loc.file));
 }
 
 void Emitter::comments(const std::vector<ast::Comment> &cs) {

@@ -4,12 +4,21 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <charconv>
 #include <string>
+
+#include "source/arena.hpp"
+#include "source/word_table.hpp"
 
 namespace roopc::emit {
 
 CppWriter::CppWriter(std::string fileName, bool lineDirectives)
     : file_(std::move(fileName)), lineDirectives_(lineDirectives) {}
+
+void CppWriter::reserve(std::size_t bytes) {
+  out_.reserve(bytes);
+  AdviseHugePages(out_.data(), out_.capacity());
+}
 
 void CppWriter::newline() {
   out_ += '\n';
@@ -21,12 +30,22 @@ void CppWriter::setSourceLine(int line, std::string_view file) {
   const std::string_view name = file.empty() ? std::string_view(file_) : file;
   if (!lineDirectives_ || line <= 0 || (line == mapped_ && name == mappedFile_))
     return;
-  mappedFile_ = name;
-  out_ += "#line " + std::to_string(line) + " \"";
-  for (char c : name) {
-    if (c == '"' || c == '\\')
-      out_ += '\\';
-    out_ += c;
+  if (name != mappedFile_)
+    mappedFile_ = name;
+  char digits[16];
+  const auto [end, ec] = std::to_chars(digits, digits + sizeof digits, line);
+  (void)ec; // an int always fits
+  out_ += "#line ";
+  out_.append(digits, end);
+  out_ += " \"";
+  if (name.find_first_of("\"\\") == std::string_view::npos) {
+    out_ += name; // the usual file name: nothing to escape
+  } else {
+    for (char c : name) {
+      if (c == '"' || c == '\\')
+        out_ += '\\';
+      out_ += c;
+    }
   }
   out_ += "\"\n";
   mapped_ = line;
@@ -45,9 +64,11 @@ void CppWriter::raw(std::string_view text) {
 }
 
 void CppWriter::open(std::string_view text) {
-  std::string s(text);
-  s += text.empty() ? "{" : " {";
-  line(s);
+  // as line(text + " {"), without a temporary string
+  out_.append(static_cast<std::size_t>(depth_) * 2, ' ');
+  out_ += text;
+  out_ += text.empty() ? "{" : " {";
+  newline();
   ++depth_;
 }
 
@@ -58,9 +79,11 @@ void CppWriter::dedent() {
 
 void CppWriter::close(std::string_view suffix) {
   dedent();
-  std::string s = "}";
-  s += suffix;
-  line(s);
+  // as line("}" + suffix), without a temporary string
+  out_.append(static_cast<std::size_t>(depth_) * 2, ' ');
+  out_ += '}';
+  out_ += suffix;
+  newline();
 }
 
 void CppWriter::blank() {
@@ -182,26 +205,27 @@ std::string CppName(std::string_view pascalName) {
       "int16_t",   "int32_t",      "int64_t",    "uint8_t",      "uint16_t",
       "uint32_t",  "size_t",       "unix",       "linux",        "main_program",
   };
-  std::string name(pascalName);
-  bool clash = std::find(kReserved.begin(), kReserved.end(), pascalName) != kReserved.end();
-  if (name.find("__") != std::string::npos || (name.size() > 1 && name[0] == '_' &&
-                                               std::isupper(static_cast<unsigned char>(name[1]))))
+  // Called for every name the emitter writes: the list is a hash table built at compile time.
+  static constexpr WordTable<kReserved.size()> kTable(kReserved, /*foldCase=*/false);
+  const std::string_view name = pascalName;
+  bool clash = kTable.Find(name) >= 0;
+  if (name.find("__") != std::string_view::npos ||
+      (name.size() > 1 && name[0] == '_' && std::isupper(static_cast<unsigned char>(name[1]))))
     clash = true;
   // names the emitter itself generates end in _result or start with pas_: keep them distinct
-  auto endsWith = [&](std::string_view suffix) {
-    return name.size() >= suffix.size() &&
-           name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0;
-  };
-  if (endsWith("_result") || endsWith("_for") || endsWith("_type"))
+  if (name.ends_with("_result") || name.ends_with("_for") || name.ends_with("_type"))
     clash = true;
   // `with1`, `with2`, ... name the records of with statements
-  if (name.size() > 4 && name.compare(0, 4, "with") == 0 &&
+  if (name.size() > 4 && name.starts_with("with") &&
       std::all_of(name.begin() + 4, name.end(),
                   [](char c) { return std::isdigit(static_cast<unsigned char>(c)); }))
     clash = true;
+  std::string result;
+  result.reserve(name.size() + 1);
+  result.append(name);
   if (clash)
-    name += '_';
-  return name;
+    result += '_';
+  return result;
 }
 
 } // namespace roopc::emit

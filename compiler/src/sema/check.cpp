@@ -15,10 +15,19 @@ CheckedProgram Check(const ast::Module &module, const SourceManager &sources,
                      diag::DiagnosticEngine &diags, const CheckOptions &options) {
   CheckedProgram out;
   out.module = &module;
-  out.types = std::make_unique<TypeTable>();
-  out.symbols = std::make_unique<SymbolTable>();
-  out.exprs.resize(module.node_count);
-  out.typeOf.resize(module.node_count, nullptr);
+  // The side tables live in the module's table arena (the tokens' pages, reused).
+  const std::shared_ptr<Arena> &memory = module.TableArena();
+  out.types = std::make_unique<TypeTable>(memory);
+  out.symbols = std::make_unique<SymbolTable>(memory);
+  ExprInfo blank; // every entry keeps its constant value in the table arena too
+  blank.value.use_memory(memory.get());
+  out.exprs = ast::NodeTable<ExprInfo>(memory, module.node_count, blank);
+  out.typeOf = ast::NodeTable<const Type *>(memory, module.node_count, nullptr);
+  // Room for about one declaration in ten nodes (the benchmark: one in eleven), fewer routines
+  // and with statements; more only grows them.
+  out.declared = ast::NodeMap<std::vector<Symbol *>>(memory, module.node_count / 8 + 16);
+  out.routines = ast::NodeMap<Routine *>(memory, module.node_count / 32 + 16);
+  out.withFirstBinding = ast::NodeMap<int>(memory, module.node_count / 128 + 16);
   out.layout = options.layout;
   Checker checker(module, sources, diags, options, out);
   checker.run();
@@ -29,12 +38,6 @@ Checker::Checker(const ast::Module &module, const SourceManager &sources,
                  diag::DiagnosticEngine &diags, const CheckOptions &options, CheckedProgram &out)
     : module_(module), sources_(sources), diags_(diags), options_(options), out_(out),
       types_(*out.types), symbols_(*out.symbols) {}
-
-ExprInfo &Checker::infoOf(const ast::Node &n) {
-  if (n.id >= out_.exprs.size())
-    out_.exprs.resize(n.id + 1);
-  return out_.exprs[n.id];
-}
 
 void Checker::notSupported(SourceLoc loc, const std::string &what) {
   diags_.Report(loc, DiagId::sema_not_supported, what);

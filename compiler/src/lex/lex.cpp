@@ -1,5 +1,7 @@
 // The hand-written Turbo Pascal lexer. One pass over the file's bytes:
-// - blanks, tabs, line breaks and form feeds separate tokens (other control bytes are errors);
+// - blanks, line breaks and every other ASCII control byte (tab, form feed, #0, ...) separate
+//   tokens, as in Turbo Pascal, whose scanner took any byte below #32 for a blank (a Ctrl-Z
+//   never gets here: the SourceManager ends the text at it);
 // - { } and (* *) comments do not nest and do not close each other; a comment starting with
 //   '$' is a compiler directive; both become trivia of the next token;
 // - identifiers are letters, digits and '_' (spelling kept, keywords matched in any case);
@@ -10,6 +12,8 @@
 //   question of grammar position the parser answers;
 // - (. and .) are the same tokens as [ and ].
 // Errors are reported and lexing goes on, so the buffer always ends with EndOfFile.
+// The Lexer works on demand (TokenStream): the preprocessor pulls one token at a time and stops
+// at the source's final `end.`, so nothing after it is ever lexed.
 #include "lex/lex.hpp"
 
 #include <charconv>
@@ -45,6 +49,8 @@ std::string Trim(std::string_view s) {
   return std::string(s.substr(b, e - b));
 }
 
+} // namespace
+
 class Lexer {
 public:
   Lexer(const SourceManager &sources, FileId file, diag::DiagnosticEngine &diags,
@@ -52,6 +58,10 @@ public:
       : file_(file), text_(sources.Text(file)), diags_(diags), out_(out) {}
 
   void Run(bool append_eof);
+  // Lexes the trivia before the next token and that token into the buffer; false at the end
+  // of the file, where the trivia left wait for AddEndOfFile.
+  bool Step();
+  void AddEndOfFile();
 
 private:
   SourceLoc Loc(std::size_t offset) const { return {file_, static_cast<std::uint32_t>(offset)}; }
@@ -81,29 +91,41 @@ private:
 void Lexer::Run(bool append_eof) {
   // Pascal averages well over 4 bytes of source per token (spaces and comments included)
   out_.ReserveTokens(out_.tokens().size() + text_.size() / 4 + 16);
+  while (Step()) {
+  }
+  if (append_eof)
+    AddEndOfFile();
+}
+
+bool Lexer::Step() {
   while (true) {
     trivia_begin_ = static_cast<std::uint32_t>(out_.trivia().size());
     space_before_ = pos_ == 0;
     SkipTrivia();
     if (AtEnd())
-      break;
+      return false;
+    const std::size_t before = out_.tokens().size();
     LexToken();
+    if (out_.tokens().size() != before)
+      return true;
+    // a stray byte was reported and skipped: lex on
   }
-  if (append_eof) {
-    Token eof;
-    eof.kind = TokenKind::EndOfFile;
-    eof.loc = Loc(text_.size());
-    eof.trivia_begin = trivia_begin_;
-    eof.trivia_end = static_cast<std::uint32_t>(out_.trivia().size());
-    eof.space_before = true;
-    out_.AddToken(eof);
-  }
+}
+
+void Lexer::AddEndOfFile() {
+  Token eof;
+  eof.kind = TokenKind::EndOfFile;
+  eof.loc = Loc(text_.size());
+  eof.trivia_begin = trivia_begin_;
+  eof.trivia_end = static_cast<std::uint32_t>(out_.trivia().size());
+  eof.space_before = true;
+  out_.AddToken(eof);
 }
 
 void Lexer::SkipTrivia() {
   while (!AtEnd()) {
     char c = text_[pos_];
-    if (c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v') {
+    if (static_cast<unsigned char>(c) <= ' ') {
       if (c == '\n' || c == '\r')
         line_break_since_token_ = true;
       ++pos_;
@@ -420,7 +442,18 @@ void Lexer::LexString(Token &tok) {
   Emit(tok, p);
 }
 
-} // namespace
+TokenStream::TokenStream(const SourceManager &sources, FileId file, diag::DiagnosticEngine &diags)
+    : buffer_(sources), lexer_(std::make_unique<Lexer>(sources, file, diags, buffer_)) {}
+
+TokenStream::~TokenStream() = default;
+
+const Token &TokenStream::Next() {
+  if (!done_ && !lexer_->Step()) {
+    lexer_->AddEndOfFile();
+    done_ = true;
+  }
+  return buffer_.tokens().back();
+}
 
 void LexInto(const SourceManager &sources, FileId file, diag::DiagnosticEngine &diags,
              TokenizedBuffer &out, bool append_eof) {

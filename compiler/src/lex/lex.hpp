@@ -6,7 +6,33 @@
 #include "diag/diagnostic.hpp"
 #include "lex/token.hpp"
 
+#include <memory>
+
 namespace roopc::lex {
+
+class Lexer;
+
+// One file lexed on demand, token by token: the preprocessor pulls tokens from it and stops at
+// the source's final `end.`, so whatever follows (notes, unterminated quotes and comments, any
+// bytes) is never lexed and never reported.
+class TokenStream {
+public:
+  TokenStream(const SourceManager &sources, FileId file, diag::DiagnosticEngine &diags);
+  ~TokenStream();
+  TokenStream(const TokenStream &) = delete;
+  TokenStream &operator=(const TokenStream &) = delete;
+
+  // Lexes the next token into buffer() and returns it (valid until the next call); its leading
+  // trivia are buffer().trivia()[trivia_begin, trivia_end). At the end of the file: the
+  // EndOfFile token, again on every later call.
+  const Token &Next();
+  const TokenizedBuffer &buffer() const { return buffer_; }
+
+private:
+  TokenizedBuffer buffer_;
+  std::unique_ptr<Lexer> lexer_;
+  bool done_ = false;
+};
 
 TokenizedBuffer Lex(const SourceManager &sources, FileId file, diag::DiagnosticEngine &diags);
 

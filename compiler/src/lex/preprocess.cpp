@@ -1,7 +1,10 @@
-// The preprocessor: walks the lexed tokens and their leading trivia in order, keeps a stack of
-// conditional-compilation states, splices {$I file} includes (lexed on demand, recursively,
-// with a depth limit) and drops tokens and comments of inactive branches. Trivia stay attached
-// to the token that follows them in the output, so comments still reach the AST.
+// The preprocessor: pulls the tokens of a file and their leading trivia from the lexer one by
+// one, keeps a stack of conditional-compilation states, splices {$I file} includes (lexed the
+// same way, recursively, with a depth limit) and drops tokens and comments of inactive branches.
+// Trivia stay attached to the token that follows them in the output, so comments still reach
+// the AST. The source ends at the first active `end` `.` (the program's or unit's final
+// `end.`, in the main file or in an include file), as in Turbo Pascal, whose compiler read no
+// further: nothing after it is lexed, and open conditionals there are not errors.
 #include "lex/preprocess.hpp"
 
 #include "lex/lex.hpp"
@@ -62,8 +65,8 @@ public:
       switches_[c] = std::string_view("ADEILSVXY").find(c) != std::string_view::npos;
   }
 
-  void Process(const TokenizedBuffer &in, int depth);
-  void Finish(SourceLoc end);
+  void Process(FileId file, int depth);
+  void Finish();
 
 private:
   bool Active() const { return conds_.empty() || conds_.back().active; }
@@ -90,16 +93,32 @@ private:
   std::vector<Cond> conds_;
   std::vector<Trivia> pending_;
   std::vector<FileId> include_stack_;
+  TokenKind last_emitted_ = TokenKind::EndOfFile;
+  bool ended_ = false;  // the final `end.` was emitted
+  SourceLoc end_loc_{}; // where the EndOfFile token goes
 };
 
-void Preprocessor::Process(const TokenizedBuffer &in, int depth) {
-  for (const Token &tok : in.tokens()) {
-    for (std::uint32_t i = tok.trivia_begin; i < tok.trivia_end; ++i)
-      HandleTrivia(in.trivia()[i], depth);
-    if (tok.kind == TokenKind::EndOfFile)
-      break;
-    if (Active())
-      EmitToken(in, tok);
+void Preprocessor::Process(FileId file, int depth) {
+  TokenStream in(sources_, file, diags_);
+  while (!ended_) {
+    const Token &tok = in.Next();
+    for (std::uint32_t i = tok.trivia_begin; i < tok.trivia_end && !ended_; ++i)
+      HandleTrivia(in.buffer().trivia()[i], depth);
+    if (ended_) // an include file held the final `end.`
+      return;
+    if (tok.kind == TokenKind::EndOfFile) {
+      if (depth == 0)
+        end_loc_ = tok.loc;
+      return;
+    }
+    if (!Active())
+      continue;
+    EmitToken(in.buffer(), tok);
+    if (tok.kind == TokenKind::Dot && last_emitted_ == TokenKind::KwEnd) {
+      ended_ = true;
+      end_loc_ = {tok.loc.file, tok.loc.offset + tok.length};
+    }
+    last_emitted_ = tok.kind;
   }
 }
 
@@ -126,12 +145,13 @@ void Preprocessor::EmitToken(const TokenizedBuffer &in, const Token &tok) {
   out_.AddToken(copy);
 }
 
-void Preprocessor::Finish(SourceLoc end) {
-  for (const Cond &c : conds_)
-    diags_.Report(c.loc, DiagId::unterminated_conditional, c.name);
+void Preprocessor::Finish() {
+  if (!ended_)
+    for (const Cond &c : conds_)
+      diags_.Report(c.loc, DiagId::unterminated_conditional, c.name);
   Token eof;
   eof.kind = TokenKind::EndOfFile;
-  eof.loc = end;
+  eof.loc = end_loc_;
   eof.space_before = true;
   eof.trivia_begin = static_cast<std::uint32_t>(out_.trivia().size());
   for (Trivia &t : pending_)
@@ -264,22 +284,22 @@ void Preprocessor::Include(const Trivia &t, int depth) {
     diags_.Report(t.loc, DiagId::include_too_deep, kMaxIncludeDepth);
     return;
   }
-  TokenizedBuffer included = Lex(sources_, *file, diags_);
   include_stack_.push_back(t.loc.file);
-  Process(included, depth + 1);
+  Process(*file, depth + 1);
   include_stack_.pop_back();
 }
 
 } // namespace
 
-TokenizedBuffer Preprocess(const TokenizedBuffer &input, SourceManager &sources,
-                           diag::DiagnosticEngine &diags, const PreprocessOptions &options) {
+TokenizedBuffer Preprocess(FileId file, SourceManager &sources, diag::DiagnosticEngine &diags,
+                           const PreprocessOptions &options) {
   TokenizedBuffer out(sources);
-  out.ReserveTokens(input.tokens().size() + 1); // includes may add more, usually none
+  // Pascal averages well over 4 bytes of source per token (spaces and comments included);
+  // includes may add more, usually none
+  out.ReserveTokens(sources.Text(file).size() / 4 + 16);
   Preprocessor pp(sources, diags, options, out);
-  pp.Process(input, 0);
-  SourceLoc end = input.tokens().empty() ? SourceLoc{} : input.tokens().back().loc;
-  pp.Finish(end);
+  pp.Process(file, 0);
+  pp.Finish();
   return out;
 }
 

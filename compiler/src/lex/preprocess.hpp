@@ -18,9 +18,10 @@ struct PreprocessOptions {
   std::vector<std::string> defines; // predefined symbols (VER70, MSDOS, CPU86 are always on)
 };
 
-// Returns the preprocessed token stream. Include files are added to `sources` (so a driver
-// can list them in a depfile).
-TokenizedBuffer Preprocess(const TokenizedBuffer &input, SourceManager &sources,
-                           diag::DiagnosticEngine &diags, const PreprocessOptions &options);
+// Lexes `file` on demand and returns its preprocessed token stream, which ends after the
+// source's final `end.` (nothing after it is lexed). Include files are added to `sources` (so
+// a driver can list them in a depfile).
+TokenizedBuffer Preprocess(FileId file, SourceManager &sources, diag::DiagnosticEngine &diags,
+                           const PreprocessOptions &options);
 
 } // namespace roopc::lex

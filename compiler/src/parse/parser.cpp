@@ -188,11 +188,9 @@ std::unique_ptr<ast::Module> Parse(const lex::TokenizedBuffer &tokens,
 
 std::unique_ptr<ast::Module> ParseFile(SourceManager &sources, FileId file,
                                        diag::DiagnosticEngine &diags, const ParseOptions &options) {
-  // The raw tokens go before parsing, so the tree reuses their memory instead of fresh pages.
-  lex::TokenizedBuffer tokens = [&] {
-    lex::TokenizedBuffer raw = lex::Lex(sources, file, diags);
-    return lex::Preprocess(raw, sources, diags, options.preprocess);
-  }();
+  // The lexer's own buffers go before parsing, so the tree reuses their memory instead of
+  // fresh pages.
+  lex::TokenizedBuffer tokens = lex::Preprocess(file, sources, diags, options.preprocess);
   auto module = Parse(tokens, diags, options);
   module->file = file;
   return module;

@@ -241,17 +241,28 @@ TEST(LexerErrors, BadNumbers) {
 }
 
 TEST(LexerErrors, InvalidCharactersReportedOncePerRun) {
-  Lexed l("a ? b !!! c \x01 \x9A");
+  Lexed l("a ? b !!! c \x7F \x9A");
   EXPECT_EQ(l.Errors(), "1:3: invalid character '?' in the source\n"
                         "1:7: invalid character '!' in the source\n"
-                        "1:13: invalid character #1 in the source\n");
+                        "1:13: invalid character #127 in the source\n");
   EXPECT_EQ(l.Kinds(), (std::vector<K>{K::Identifier, K::Identifier, K::Identifier, K::EndOfFile}));
 }
 
-TEST(LexerErrors, NulBytesAreInvalid) {
-  Lexed l(std::string("i\0j", 3));
-  EXPECT_EQ(l.Errors(), "1:2: invalid character #0 in the source\n");
-  EXPECT_EQ(l.Kinds(), (std::vector<K>{K::Identifier, K::Identifier, K::EndOfFile}));
+// Turbo Pascal's scanner took every byte below #32 for a blank: tabs and form feeds, and the
+// #0, #1 and #31 bytes old editors and file transfers left behind.
+TEST(Lexer, ControlBytesAreBlanks) {
+  Lexed l(std::string("i\0j\tk\fl\x01m\x1Fn\x0Bo", 15));
+  EXPECT_EQ(l.Errors(), "");
+  EXPECT_EQ(l.Kinds(), (std::vector<K>{K::Identifier, K::Identifier, K::Identifier, K::Identifier,
+                                       K::Identifier, K::Identifier, K::Identifier, K::EndOfFile}));
+  EXPECT_EQ(l.tb.Spelling(l[6]), "o");
+  EXPECT_TRUE(l[1].space_before);
+}
+
+TEST(Lexer, ControlBytesInsideAStringStay) {
+  Lexed l(std::string("s := 'a\tb\x01c'", 15));
+  EXPECT_EQ(l.Errors(), "");
+  EXPECT_EQ(l.tb.StringValue(l[2]), std::string("a\tb\x01c"));
 }
 
 TEST(LexerErrors, StrayClosingBrace) {

@@ -35,8 +35,7 @@ protected:
     Write("main.pas", text);
     auto file = sm_.AddFile((dir_ / "main.pas").string());
     EXPECT_TRUE(file.has_value());
-    TokenizedBuffer raw = Lex(sm_, *file, de_);
-    out_ = std::make_unique<TokenizedBuffer>(Preprocess(raw, sm_, de_, options));
+    out_ = std::make_unique<TokenizedBuffer>(Preprocess(*file, sm_, de_, options));
     std::string s;
     for (const Token &t : out_->tokens()) {
       if (t.kind == TokenKind::EndOfFile)
@@ -165,6 +164,38 @@ TEST_F(PreprocessTest, DirectivesStayAsTrivia) {
   const Token &x = out_->tokens()[0];
   ASSERT_EQ(x.trivia_end - x.trivia_begin, 1u);
   EXPECT_EQ(out_->trivia()[x.trivia_begin].directive_name, "R");
+}
+
+// The source ends at the final `end.`, as Turbo Pascal read no further: what follows is not
+// lexed, so notes, unterminated quotes and comments and any bytes after it are no errors.
+TEST_F(PreprocessTest, NothingAfterTheFinalEndIsLexed) {
+  EXPECT_EQ(Run("begin x end.\nNotes: don't { forget\n\x7F\xFF ' (* $"), "begin x end .");
+  EXPECT_EQ(Errors(), "");
+  EXPECT_EQ(out_->tokens().back().kind, TokenKind::EndOfFile);
+  EXPECT_EQ(out_->trivia().size(), 0u); // the comment after `end.` is not read either
+}
+
+TEST_F(PreprocessTest, EndAndDotMayBeApart) {
+  EXPECT_EQ(Run("end { main } .\n'unterminated"), "end .");
+  EXPECT_EQ(Errors(), "");
+}
+
+TEST_F(PreprocessTest, AnEndDotInAnInactiveBranchDoesNotEndTheSource) {
+  EXPECT_EQ(Run("{$IFDEF NOPE} end. {$ELSE} a end. {$ENDIF} 'junk"), "a end .");
+  EXPECT_EQ(Errors(), "");
+  // the final `end.` inside an active branch: the open conditional is no error either
+  EXPECT_EQ(Run("{$IFDEF VER70} b end. {$ELSE} c end. {$ENDIF"), "b end .");
+  EXPECT_EQ(Errors(), "");
+}
+
+TEST_F(PreprocessTest, TheFinalEndInAnIncludeFileEndsTheSource) {
+  Write("body.inc", "begin y end.\ntrailing 'notes");
+  EXPECT_EQ(Run("program p; {$I body.inc} this ' is never read"), "program p ; begin y end .");
+  EXPECT_EQ(Errors(), "");
+}
+
+TEST_F(PreprocessTest, EndWithoutDotGoesOn) {
+  EXPECT_EQ(Run("end; end else end"), "end ; end else end");
 }
 
 } // namespace

@@ -240,8 +240,8 @@ TEST(Comments, AttachedToDeclarationsAndStatements) {
   EXPECT_EQ(body.stmts[0]->leading_comments[0].text, " set it ");
   ASSERT_EQ(body.end_comments.size(), 1u);
   EXPECT_EQ(body.end_comments[0].text, " before end ");
-  ASSERT_EQ(p.module->trailing_comments.size(), 1u);
-  EXPECT_EQ(p.module->trailing_comments[0].text, " after ");
+  // nothing after the final `end.` is read, comments included (as in TP)
+  EXPECT_TRUE(p.module->trailing_comments.empty());
   // The comment's location is its first byte.
   EXPECT_EQ(p.sm.GetLineCol(body.stmts[0]->leading_comments[0].loc).line, 7u);
 }

@@ -107,9 +107,9 @@ TEST(Errors, VirtualOutsideObject) {
 
 TEST(Errors, MissingFinalDotAndTextAfterEnd) {
   EXPECT_EQ(Parsed("program p;\nbegin\nend").Diags(), "3:4: expected '.', found end of file\n");
-  Parsed q("program p;\nbegin\nend.\nthis is ignored");
-  EXPECT_EQ(q.Diags(), "4:1: text after the final 'end.' is ignored\n");
-  EXPECT_FALSE(q.de.HasErrors());
+  // TP read nothing after the final `end.`: no diagnostic, whatever follows
+  Parsed q("program p;\nbegin\nend.\nthis isn't { read");
+  EXPECT_EQ(q.Diags(), "");
 }
 
 TEST(Errors, UnclosedAtEndOfFileNotesTheOpener) {
@@ -151,7 +151,7 @@ std::vector<Nasty> NastyInputs() {
   v.push_back({"only_comment", "{ nothing here }"});
   v.push_back({"ctrl_z_only", "\x1A"});
   using namespace std::string_literals;
-  v.push_back({"nul_bytes", "program p;\0\0\0 begin end."s});
+  v.push_back({"nul_bytes", "program p;\0\0\0 begin\0:=\0end."s}); // #0 is a blank
   v.push_back({"parens_10000", "program p; begin x := " + std::string(10000, '(') + "1" +
                                    std::string(10000, ')') + " end."});
   v.push_back({"open_parens_10000", "program p; begin x := " + std::string(10000, '(') + " end."});

@@ -5,6 +5,7 @@ add_library(roopc_sema STATIC
   check.cpp
   check_call.cpp
   check_expr.cpp
+  check_labels.cpp
   check_object.cpp
   check_stmt.cpp
   check_system.cpp

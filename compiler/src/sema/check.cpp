@@ -178,14 +178,18 @@ Symbol *Checker::declare(Symbol::Kind kind, const ast::Ident &name) {
 
 void Checker::checkBlock(const ast::Block &block) {
   labels_.emplace_back();
+  std::vector<int> savedBarriers;
+  savedBarriers.swap(jumpBarriers_);
   checkDecls(block.decls);
   checkUnresolvedForwards(scope_);
   if (block.body) {
     stmtDepth_ = 0;
     checkStmts(block.body->stmts);
+    finishLabels();
   } else if (block.asm_body) {
     notSupported(block.asm_body->loc, "an assembler routine");
   }
+  jumpBarriers_.swap(savedBarriers);
   labels_.pop_back();
 }
 
@@ -382,14 +386,6 @@ void Checker::checkVarDecl(const ast::VarDecl &d) {
     syms.push_back(s);
   }
   out_.declared[d.id] = std::move(syms);
-}
-
-void Checker::checkLabelDecl(const ast::LabelDecl &d) {
-  if (labels_.empty())
-    return; // outside a block (the parser has reported it)
-  for (const ast::Ident &l : d.labels)
-    if (!labels_.back().insert(Lower(l.name)).second)
-      diags_.Report(l.loc, DiagId::duplicate_identifier, l.name);
 }
 
 Routine *Checker::makeRoutine(const ast::RoutineHeading &h) {

@@ -67,22 +67,12 @@ void Checker::checkStmt(const ast::Stmt &s) {
   case ast::NodeKind::WithStmt:
     checkWith(ast::Cast<ast::WithStmt>(s));
     return;
-  case ast::NodeKind::LabeledStmt: {
-    const auto &l = ast::Cast<ast::LabeledStmt>(s);
-    if (!labels_.back().count(Lower(l.label.name)))
-      diags_.Report(l.label.loc, DiagId::undeclared_label, l.label.name);
-    else if (stmtDepth_ != 1)
-      notSupported(l.label.loc, "a label inside a structured statement");
-    if (l.stmt)
-      checkStmt(*l.stmt);
+  case ast::NodeKind::LabeledStmt:
+    checkLabeledStmt(ast::Cast<ast::LabeledStmt>(s));
     return;
-  }
-  case ast::NodeKind::GotoStmt: {
-    const auto &g = ast::Cast<ast::GotoStmt>(s);
-    if (!labels_.back().count(Lower(g.label.name)))
-      diags_.Report(g.label.loc, DiagId::undeclared_label, g.label.name);
+  case ast::NodeKind::GotoStmt:
+    checkGoto(ast::Cast<ast::GotoStmt>(s));
     return;
-  }
   case ast::NodeKind::AsmStmt:
     return; // the parser reported it
   default:
@@ -206,13 +196,17 @@ void Checker::checkFor(const ast::ForStmt &s) {
   checkExpr(*s.stop);
   if (IsError(vt))
     return;
+  // TP 7's rule (FPC's -Mtp agrees): a variable identifier that names a variable of the
+  // routine the loop is in (a local, a typed constant, a value parameter) or a global one (of
+  // the program or of a unit, typed constants too); not a field, an element, a var/const
+  // parameter or a variable of an enclosing routine. "Simple local variable" is Delphi's.
   const Symbol *sym = vi.symbol;
   const bool simpleName = ast::As<ast::NameExpr>(s.var.get()) != nullptr;
-  const bool local =
-      sym && sym->level == level_ &&
-      (sym->kind == Symbol::Kind::Variable ||
-       (sym->kind == Symbol::Kind::Parameter && sym->mode == Param::Mode::Value));
-  if (!simpleName || vi.ref == RefKind::WithField || !local) {
+  const bool valid =
+      sym && ((sym->kind == Symbol::Kind::Variable && (sym->level == level_ || sym->level == 0)) ||
+              (sym->kind == Symbol::Kind::Parameter && sym->mode == Param::Mode::Value &&
+               sym->level == level_));
+  if (!simpleName || vi.ref == RefKind::WithField || !valid) {
     diags_.Report(s.var->loc, DiagId::bad_for_variable);
     return;
   }
@@ -223,7 +217,9 @@ void Checker::checkFor(const ast::ForStmt &s) {
   checkAssignable(*s.start, vt);
   checkAssignable(*s.stop, vt);
   ++loopDepth_;
+  jumpBarriers_.push_back(s.id);
   checkStmt(*s.body);
+  jumpBarriers_.pop_back();
   --loopDepth_;
 }
 
@@ -278,7 +274,9 @@ void Checker::checkWith(const ast::WithStmt &s) {
     first = false;
     withStack_.push_back(index);
   }
+  jumpBarriers_.push_back(s.id);
   checkStmt(*s.body);
+  jumpBarriers_.pop_back();
   withStack_.resize(pushed);
 }
 

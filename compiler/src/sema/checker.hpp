@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "sema/check.hpp"
+#include "sema/labels.hpp"
 #include "sema/type_rules.hpp"
 
 namespace roopc::sema {
@@ -97,6 +98,12 @@ private:
   void checkCase(const ast::CaseStmt &s);
   void checkFor(const ast::ForStmt &s);
   void checkWith(const ast::WithStmt &s);
+
+  // ---- check_labels.cpp: labels and goto (labels.hpp)
+  void checkLabeledStmt(const ast::LabeledStmt &l);
+  void checkGoto(const ast::GotoStmt &g);
+  bool labelOfOuterBlock(const std::string &key) const;
+  void finishLabels();
 
   // ---- check_object.cpp: object types, methods, member access, New/Dispose, TypeOf
   struct Member {
@@ -195,7 +202,8 @@ private:
   int withCounter_ = 0;        // per routine, for unique C++ names
   int stmtDepth_ = 0;          // nesting of the current statement inside its body
   int loopDepth_ = 0;          // enclosing loops of the current routine (for Break/Continue)
-  std::vector<std::unordered_set<std::string>> labels_; // declared labels per block
+  std::vector<BlockLabels> labels_; // labels and gotos per block, innermost last
+  std::vector<int> jumpBarriers_;   // the for/with statements around the current statement
   std::string unit_;        // namespace of the unit being checked, "" for a program
   bool inInterface_ = false;
   Scope *importScope_ = nullptr; // symbols of the used units

@@ -205,6 +205,7 @@ private:
     unit->checked = sema::Check(*unit->module, sources_, diags_, copts);
     if (builtin)
       unit->checked.runtimeHeader = RuntimeHeaderOf(LowerCase(unit->name));
+    unit->checked.builtinUnit = builtin;
     for (const auto &iface : interfaces_)
       if (iface->name == lower)
         iface->pending = false; // the whole unit takes over

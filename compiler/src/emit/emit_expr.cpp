@@ -360,6 +360,8 @@ std::string Emitter::typedPointer(const Type *to, const ast::Expr &e, const std:
 }
 
 std::string Emitter::argument(const ast::Expr &e, const Param *p) {
+  if (p && p->mode == Param::Mode::Var && p_.info(e).conversion == Conversion::VarStringProxy)
+    return "pas::VarString<" + std::to_string(p->type->maxLen) + ">(" + expr(e).text + ")";
   if (p && p->mode != Param::Mode::Var && p->type && p->type->kind == TypeKind::Pointer)
     return typedPointer(p->type, e, expr(e).text);
   if (p && p->mode != Param::Mode::Var && IsIntegerLike(p->type) &&

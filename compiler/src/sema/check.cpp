@@ -152,6 +152,8 @@ void Checker::checkUses(const std::vector<ast::UsedUnit> &uses) {
         unitScope->byName[Lower(s->name)] = s;
         unitScope->ordered.push_back(s);
       }
+    if (found->builtinUnit)
+      builtinUnits_.insert(Lower(found->unitName));
     Symbol *m = symbols_.newSymbol(Symbol::Kind::Module, found->unitName);
     m->unitScope = unitScope;
     m->unit = Lower(found->unitName);

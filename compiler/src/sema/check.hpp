@@ -111,6 +111,10 @@ struct CheckedProgram {
   // A built-in unit whose C++ is in the runtime library (crt, dos): the header to include
   // instead of translating it. Set by the driver.
   std::string runtimeHeader;
+  // A unit of the built-in unit directory (Crt, Dos, Printer, roopl, ...): its routines'
+  // var parameters of string types take every string type, as TP's standard routines do.
+  // Set by the driver.
+  bool builtinUnit = false;
 
   const ExprInfo &info(const ast::Expr &e) const { return exprs[e.id]; }
   const Type *typeOfNode(const ast::TypeNode &t) const { return typeOf[t.id]; }

@@ -153,8 +153,11 @@ const Type *Checker::checkUserCall(const ast::Expr &callee, Routine *r,
         checkExpr(*a);
     return r->result ? r->result : types_.voidType();
   }
+  const bool savedAnyVarString = anyVarString_;
+  anyVarString_ = r->symbol && builtinUnits_.count(Lower(r->symbol->unit)) != 0;
   for (std::size_t i = 0; i < n; ++i)
     checkArgument(*(*args)[i], r->params[i], i, r->name);
+  anyVarString_ = savedAnyVarString;
   info.ref = RefKind::RoutineCall;
   info.routine = r;
   return r->result ? r->result : types_.voidType();

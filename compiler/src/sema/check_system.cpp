@@ -185,6 +185,14 @@ void Checker::checkArgument(const ast::Expr &a, const Param &p, std::size_t i,
         diags_.Report(a.loc, DiagId::var_arg_type, quote(p.type), quote(at));
       return;
     }
+    // {$V-} (TP's relaxed var-string checking), and always for the routines of the built-in
+    // units (FSplit's DirStr, NameStr, ExtStr): a var parameter of a string type takes a
+    // string variable of any maximum length
+    if (p.type->kind == TypeKind::String && !IsError(at) && at->kind == TypeKind::String &&
+        at->maxLen != p.type->maxLen && (anyVarString_ || !switchOn(a.loc, "V", true))) {
+      infoOf(a).conversion = Conversion::VarStringProxy;
+      return;
+    }
     // a var parameter of an object type takes a descendant too
     if (!SameType(p.type, at) &&
         !(p.type->kind == TypeKind::Object && IsObjectDescendant(at, p.type)))

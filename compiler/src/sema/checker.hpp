@@ -205,6 +205,8 @@ private:
   std::vector<BlockLabels> labels_; // labels and gotos per block, innermost last
   std::vector<int> jumpBarriers_;   // the for/with statements around the current statement
   std::string unit_;        // namespace of the unit being checked, "" for a program
+  std::unordered_set<std::string> builtinUnits_; // used units that are built in (lower case)
+  bool anyVarString_ = false; // checking the arguments of a built-in unit's routine
   bool inInterface_ = false;
   Scope *importScope_ = nullptr; // symbols of the used units
 };

@@ -33,6 +33,10 @@ enum class Conversion {
   StringToString, // between string lengths (truncating)
   NilToPointer,
   StringToCharArray, // a string constant of exactly the array's length (checked by sema)
+  // A string variable passed for a var parameter of another maximum length ({$V-}, or a
+  // routine of a built-in unit): the callee works on a proxy of the parameter's type,
+  // written back to the variable (truncated to its size) when the call's statement ends.
+  VarStringProxy,
   Incompatible,
 };
 Conversion AssignConversion(const Type *to, const Type *from);

@@ -17,3 +17,4 @@
 #include "rt/types.hpp"
 #include "rt/untyped.hpp"
 #include "rt/varrec.hpp"
+#include "rt/varstring.hpp"

@@ -26,6 +26,15 @@ void MkDir(StrArg dir, DirCheck c = DirCheck());
 void RmDir(StrArg dir, DirCheck c = DirCheck());
 /// GetDir(drive, s): the current directory (drive 0 = current drive; all drives are one).
 void GetDir(long long drive, string &s);
+/// GetDir into a string variable of any size (TP's GetDir takes every string type): the
+/// directory truncated to it.
+template <int N>
+  requires(N != 255)
+void GetDir(long long drive, String<N> &s) {
+  string full;
+  GetDir(drive, full);
+  s = full;
+}
 
 /// TP's FileMode: 0 opens typed and untyped files read-only on Reset, 2 (the default)
 /// read/write; 1 write-only is treated as read/write.

@@ -236,8 +236,13 @@ CppExpr Emitter::exprCore(const ast::Expr &e, bool loose) {
       return {sub(*d->operand, kPostfix) + "->" + field};
     return {sub(*f.base, kPostfix) + "." + field};
   }
-  case ast::NodeKind::DerefExpr:
-    return {"*" + sub(*ast::Cast<ast::DerefExpr>(e).operand, kUnary), kUnary};
+  case ast::NodeKind::DerefExpr: {
+    const auto &d = ast::Cast<ast::DerefExpr>(e);
+    const Type *pt = p_.info(*d.operand).type;
+    if (pt && pt->kind == TypeKind::Pointer && !pt->base) // P^ of an untyped pointer
+      return {"pas::UntypedAt(" + expr(*d.operand).text + ")", kPostfix};
+    return {"*" + sub(*d.operand, kUnary), kUnary};
+  }
   case ast::NodeKind::NilLiteral:
     return {"nullptr"};
   case ast::NodeKind::SetExpr: {

@@ -193,7 +193,16 @@ const Type *Checker::checkExprInner(const ast::Expr &e, ExprInfo &info) {
     const Type *pt = checkExpr(*d.operand);
     if (IsError(pt))
       return pt;
-    if (pt->kind != TypeKind::Pointer || !pt->base) {
+    if (pt->kind == TypeKind::Pointer && !pt->base) {
+      // P^ of an untyped pointer: a variable without a type, as an untyped parameter is; TP
+      // takes it for untyped var/const arguments (Move, FillChar, BlockRead, user routines)
+      // and in variable typecasts (TBytes(P^)[i])
+      ExprInfo &self = infoOf(e);
+      self.ref = RefKind::Deref;
+      self.assignable = true;
+      return untypedType();
+    }
+    if (pt->kind != TypeKind::Pointer) {
       diags_.Report(e.loc, DiagId::not_a_pointer, quote(pt));
       return types_.error();
     }

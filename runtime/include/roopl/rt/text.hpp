@@ -279,6 +279,28 @@ void BlockWrite(IOArg f, const B &buf, long long count) {
   BlockWrite(f, static_cast<const void *>(address_of(buf)), count, nullptr);
 }
 
+/// The buffer P^ of an untyped pointer (pas::UntypedAt(P), a value).
+template <class R>
+  requires std::is_integral_v<R>
+void BlockRead(IOArg f, Untyped buf, long long count, R &result) {
+  long long r = 0;
+  BlockRead(f, buf.p, count, &r);
+  result = static_cast<R>(r);
+}
+inline void BlockRead(IOArg f, Untyped buf, long long count) {
+  BlockRead(f, buf.p, count, nullptr);
+}
+template <class R>
+  requires std::is_integral_v<R>
+void BlockWrite(IOArg f, Untyped buf, long long count, R &result) {
+  long long r = 0;
+  BlockWrite(f, static_cast<const void *>(buf.p), count, &r);
+  result = static_cast<R>(r);
+}
+inline void BlockWrite(IOArg f, Untyped buf, long long count) {
+  BlockWrite(f, static_cast<const void *>(buf.p), count, nullptr);
+}
+
 /// SetTextBuf(f, buf[, size]): TP's text buffer; stdio buffers here, so it changes nothing.
 template <class B> void SetTextBuf(FileRec &, B &, long long = 0) {}
 

@@ -17,7 +17,15 @@ struct Untyped {
   template <class T>
     requires(!std::is_same_v<std::remove_cv_t<T>, Untyped> && !std::is_const_v<T>)
   constexpr Untyped(T &x) : p(static_cast<void *>(std::addressof(x))) {}
+  struct Address {
+    void *p;
+  };
+  constexpr explicit Untyped(Address a) : p(a.p) {}
 };
+
+/// P^ of an untyped pointer: the variable at P, as an untyped parameter sees it (nil is fine
+/// as long as nothing is read or written through it: FillChar(P^, 0, 0)).
+constexpr Untyped UntypedAt(void *p) { return Untyped(Untyped::Address{p}); }
 
 struct UntypedConst {
   const void *p;

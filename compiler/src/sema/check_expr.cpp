@@ -229,6 +229,14 @@ const Type *Checker::checkExprInner(const ast::Expr &e, ExprInfo &info) {
 }
 
 const Type *Checker::checkName(const ast::NameExpr &e, ExprInfo &info, bool asCallee) {
+  if (&e == resultTarget_) { // F in `F[i] := c` (checkAssign): F's result
+    Symbol *sym = routineNamed(e);
+    info.ref = RefKind::FunctionResult;
+    info.symbol = sym;
+    info.routine = sym->routine;
+    info.assignable = true;
+    return sym->routine->result;
+  }
   // Fields of the records of enclosing `with` statements come first, innermost first.
   for (auto it = withStack_.rbegin(); it != withStack_.rend(); ++it) {
     const WithBinding &b = out_.withBindings[static_cast<std::size_t>(*it)];

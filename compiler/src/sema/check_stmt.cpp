@@ -80,15 +80,21 @@ void Checker::checkStmt(const ast::Stmt &s) {
   }
 }
 
+// The routine a bare name denotes where it could be a function's result (not a field of an
+// enclosing `with`), or null.
+Symbol *Checker::routineNamed(const ast::NameExpr &n) {
+  for (int b : withStack_)
+    if (withBindingHas(out_.withBindings[static_cast<std::size_t>(b)], n.name.name))
+      return nullptr;
+  Symbol *sym = scope_->lookup(n.name.name);
+  return sym && sym->kind == Symbol::Kind::Routine ? sym : nullptr;
+}
+
 void Checker::checkAssign(const ast::AssignStmt &s) {
   const Type *target = nullptr;
   // `F := x` inside F (or a routine nested in F) assigns F's result.
   if (const auto *n = ast::As<ast::NameExpr>(s.target.get())) {
-    bool withField = false;
-    for (int b : withStack_)
-      withField =
-          withField || withBindingHas(out_.withBindings[static_cast<std::size_t>(b)], n->name.name);
-    Symbol *sym = withField ? nullptr : scope_->lookup(n->name.name);
+    Symbol *sym = routineNamed(*n);
     if (sym && sym->kind == Symbol::Kind::Routine) {
       ExprInfo &ti = infoOf(*n);
       if (isFunctionResultName(sym)) {
@@ -106,11 +112,22 @@ void Checker::checkAssign(const ast::AssignStmt &s) {
       }
     }
   }
+  // `F[i] := c` inside a string function F (or a routine nested in F) assigns a character of
+  // F's result, `F[0] := Chr(n)` its length: TP's idiom (in an expression F stays a call)
+  const ast::Expr *savedResultTarget = resultTarget_;
+  if (const auto *ix = ast::As<ast::IndexExpr>(s.target.get()))
+    if (const auto *n = ast::As<ast::NameExpr>(ix->base.get()))
+      if (Symbol *sym = routineNamed(*n); isFunctionResultName(sym) &&
+                                          sym->routine->result->kind == TypeKind::String) {
+        resultTarget_ = n;
+        sym->routine->resultAssigned = true;
+      }
   if (!target) {
     const ast::Expr *savedNoCall = noProcCall_;
     noProcCall_ = s.target.get(); // F := G assigns to F, it does not call it
     target = checkExpr(*s.target);
     noProcCall_ = savedNoCall;
+    resultTarget_ = savedResultTarget;
     const ExprInfo &ti = infoOf(*s.target);
     if (!IsError(target) && !ti.assignable) {
       diags_.Report(s.target->loc, DiagId::not_assignable_expr);

@@ -94,6 +94,8 @@ private:
   void checkStmt(const ast::Stmt &s);
   void checkStmts(const std::vector<ast::StmtPtr> &stmts);
   void checkAssign(const ast::AssignStmt &s);
+  Symbol *routineNamed(const ast::NameExpr &n);
+  const ast::Expr *resultTarget_ = nullptr; // F in `F[i] := c` inside string function F
   void checkCallStmt(const ast::CallStmt &s);
   void checkCase(const ast::CaseStmt &s);
   void checkFor(const ast::ForStmt &s);

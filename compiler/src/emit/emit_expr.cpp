@@ -597,6 +597,9 @@ CppExpr Emitter::constArray(const ast::SetExpr &e) {
 // @x and Addr(x): &x; a routine's or procedural variable's address as a pointer.
 CppExpr Emitter::addressOf(const ast::Expr &x) {
   const ExprInfo &xi = p_.info(x);
+  // @@P: the procedural variable's own address
+  if (const auto *u = ast::As<ast::UnaryExpr>(&x); u && u->op == ast::UnaryOp::AddressOf)
+    return {"static_cast<void *>(&" + sub(*u->operand, kUnary) + ")"};
   if (xi.ref == RefKind::ProcValue && xi.routine)
     return {"reinterpret_cast<void *>(&" + routineRef(*xi.routine) + ")"};
   if (xi.type && xi.type->kind == TypeKind::Procedural)

@@ -248,6 +248,18 @@ bool Emitter::appendablePart(const ast::Expr &e, const Symbol *target) const {
 void Emitter::assign(const ast::AssignStmt &s) {
   if (appendAssign(s))
     return;
+  // `@P := Ptr`: the procedural variable P takes the routine address Ptr holds
+  if (const auto *u = ast::As<ast::UnaryExpr>(s.target.get());
+      u && u->op == ast::UnaryOp::AddressOf) {
+    const Type *vt = p_.info(*s.value).type;
+    const std::string v = expr(*u->operand).text;
+    if (vt && vt->kind == TypeKind::Nil)
+      w_.line(v + " = nullptr;");
+    else
+      w_.line(v + " = reinterpret_cast<" + cppType(p_.info(*u->operand).type) + ">(" +
+              expr(*s.value).text + ");");
+    return;
+  }
   const ExprInfo &ti = p_.info(*s.target);
   std::string target;
   if (ti.ref == RefKind::FunctionResult)

@@ -112,6 +112,26 @@ void Checker::checkAssign(const ast::AssignStmt &s) {
       }
     }
   }
+  // `@P := Ptr` (also `@P := @Routine`, `@P := nil`): the procedural variable P takes the
+  // routine address an untyped or typed pointer holds (TP's rule: @P of a procedural variable
+  // is the address it holds)
+  if (const auto *u = ast::As<ast::UnaryExpr>(s.target.get());
+      u && u->op == ast::UnaryOp::AddressOf) {
+    const ast::Expr *savedNoCall = noProcCall_;
+    noProcCall_ = u->operand.get();
+    const Type *pt = checkExpr(*u->operand);
+    noProcCall_ = savedNoCall;
+    const Type *vt = checkExpr(*s.value);
+    if (IsError(pt) || IsError(vt))
+      return;
+    if (pt->kind != TypeKind::Procedural || !infoOf(*u->operand).assignable) {
+      diags_.Report(s.target->loc, DiagId::not_assignable_expr);
+      return;
+    }
+    if (vt->kind != TypeKind::Pointer && vt->kind != TypeKind::Nil)
+      diags_.Report(s.value->loc, DiagId::type_mismatch, "'pointer'", quote(vt));
+    return;
+  }
   // `F[i] := c` inside a string function F (or a routine nested in F) assigns a character of
   // F's result, `F[0] := Chr(n)` its length: TP's idiom (in an expression F stays a call)
   const ast::Expr *savedResultTarget = resultTarget_;

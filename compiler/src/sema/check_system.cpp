@@ -239,6 +239,24 @@ const Type *Checker::checkAddressOf(const ast::Expr &x, ExprInfo &info, SourceLo
     info.ref = RefKind::Value;
     return types_.untypedPointer();
   }
+  // @@P of a procedural variable P: the address of the variable itself (@P is the address of
+  // the routine it holds)
+  if (const auto *inner = ast::As<ast::UnaryExpr>(&x); inner && inner->op == ast::UnaryOp::AddressOf) {
+    const ast::Expr *savedNoCall = noProcCall_;
+    noProcCall_ = inner->operand.get();
+    const Type *pt = checkExpr(*inner->operand);
+    noProcCall_ = savedNoCall;
+    if (IsError(pt))
+      return pt;
+    if (pt->kind != TypeKind::Procedural || !infoOf(*inner->operand).assignable) {
+      diags_.Report(loc, DiagId::address_needs_variable);
+      return types_.error();
+    }
+    ExprInfo &xi = infoOf(x);
+    xi.type = types_.untypedPointer();
+    xi.ref = RefKind::Value;
+    return types_.untypedPointer();
+  }
   const ast::Expr *savedNoCall = noProcCall_;
   noProcCall_ = &x; // @F: the routine F holds, not F's result
   const Type *t = checkExpr(x);

@@ -349,7 +349,7 @@ std::string Emitter::typedPointer(const Type *to, const ast::Expr &e, const std:
   if (!to || to->kind != TypeKind::Pointer || !to->base || !from ||
       from->kind != TypeKind::Pointer || from->base)
     return text;
-  if (const ast::Expr *x = AddressOperand(e, p_)) {
+  if (const ast::Expr *x = AddressOperand(e, p_); x && !AddressOperand(*x, p_)) { // not @@P
     const Type *xt = p_.info(*x).type;
     if (xt && xt->kind != TypeKind::Procedural && xt->kind != TypeKind::Void &&
         p_.info(*x).ref != RefKind::ProcValue) {

@@ -392,7 +392,9 @@ void Emitter::forStmt(const ast::ForStmt &s) {
     head = "for (" + v + " = " + start + "; " + v + (s.downto ? " >= " : " <= ") +
            sub(*s.stop, kRelational + 1) + "; " + (s.downto ? "--" : "++") + v + ")";
   } else {
-    const std::string r = v + "_for";
+    // the range's name: the variable's own (a unit's global is written qualified, u::Row)
+    const std::size_t colon = v.rfind("::");
+    const std::string r = (colon == std::string::npos ? v : v.substr(colon + 2)) + "_for";
     head = std::string("for (pas::") + (s.downto ? "ForDownRange " : "ForRange ") + r + "(" + v +
            ", " + expr(*s.start).text + ", " + expr(*s.stop).text + "); " + r + "; " + r +
            ".next())";

@@ -308,6 +308,16 @@ void Emitter::emitTypeDefinition(const Type *t, const std::string &name) {
     return;
   }
   if (t->kind == TypeKind::Record) {
+    // a field whose type is spelled like a field (`Kind: Kind`) gets its type through an alias
+    // declared before the struct (a local record cannot name its types qualified)
+    for (const Field &f : t->fields) {
+      const std::string plain = cppType(f.type);
+      if (memberTypeClashes(t, plain)) {
+        const std::string alias = name + "_" + CppName(f.name) + "_t";
+        w_.line("using " + alias + " = " + plain + ";");
+        fieldAliases_[&f] = alias;
+      }
+    }
     w_.open("struct " + name);
     emitRecordFields(t, {});
     w_.close(";");
@@ -710,6 +720,41 @@ std::string Emitter::procType(const Type *t, const std::string &declarator) cons
   return result + " (" + declarator + ")(" + params + ")";
 }
 
+// Whether the C++ type `text` of a member of `owner` names a type spelled like one of the
+// owner's fields: `Handler: Handler;` is fine in Pascal, whose field names live apart, but in
+// C++ the field would change what `Handler` means inside the struct.
+bool Emitter::memberTypeClashes(const Type *owner, const std::string &text) const {
+  auto ident = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+  for (std::size_t b = 0; b < text.size();) {
+    if (!ident(text[b])) {
+      ++b;
+      continue;
+    }
+    std::size_t e = b;
+    while (e < text.size() && ident(text[e]))
+      ++e;
+    const bool qualified = b >= 2 && text[b - 1] == ':' && text[b - 2] == ':';
+    for (const Field &f : owner->fields)
+      if (!qualified && CppName(f.name) == text.substr(b, e - b))
+        return true;
+    b = e;
+  }
+  return false;
+}
+
+// The C++ type of a field of object type `owner` (declared at namespace level): qualified with
+// its namespace when it would clash with a field's name.
+std::string Emitter::memberType(const Type *owner, const Type *member) {
+  const std::string plain = cppType(member);
+  if (!memberTypeClashes(owner, plain))
+    return plain;
+  const bool saved = qualifyAll_;
+  qualifyAll_ = true;
+  std::string q = cppType(member);
+  qualifyAll_ = saved;
+  return q;
+}
+
 // The fields of a record whose variant path starts with `prefix`: those of exactly that path,
 // then an anonymous union of one anonymous struct per variant (TP's overlay).
 void Emitter::emitRecordFields(const Type *t, const std::vector<int> &prefix) {
@@ -720,8 +765,11 @@ void Emitter::emitRecordFields(const Type *t, const std::vector<int> &prefix) {
   for (const Field &f : t->fields) {
     if (!starts(f, prefix))
       continue;
-    if (f.variant.size() == prefix.size())
-      w_.line(cppType(f.type) + " " + CppName(f.name) + ";");
+    if (f.variant.size() == prefix.size()) {
+      auto alias = fieldAliases_.find(&f);
+      w_.line((alias != fieldAliases_.end() ? alias->second : cppType(f.type)) + " " +
+              CppName(f.name) + ";");
+    }
     else
       maxVariant = std::max(maxVariant, f.variant[prefix.size()]);
   }

@@ -62,6 +62,9 @@ private:
   bool declareAheadForPointer(const sema::Type *t);
   void emitVar(const ast::VarDecl &d, DeclMode mode);
   std::string qualify(const std::string &unit, const std::string &name) const;
+  std::string memberType(const sema::Type *owner, const sema::Type *member);
+  bool memberTypeClashes(const sema::Type *owner, const std::string &text) const;
+  std::unordered_map<const sema::Field *, std::string> fieldAliases_; // see emitTypeDefinition
   void preamble(const std::string &what);
   std::string unitInclude(const std::string &name) const;
   void emitRoutine(const ast::RoutineDecl &d);

@@ -25,4 +25,14 @@ if(TARGET roopc)
            COMMAND ${ROOPL_BASH} ${PROJECT_SOURCE_DIR}/scripts/fuzz-compile-check
                    --roopc $<TARGET_FILE:roopc> --test 0 ${CMAKE_CURRENT_SOURCE_DIR}/roopc-cpp)
   set_tests_properties(fuzz.roopc_cpp PROPERTIES TIMEOUT 1800) # 9 min at load 11
+
+  # fuzz.mutants: one mutant of every program of tests/programs (but fail/): whatever roopc
+  # accepts of them compiles (scripts/mutants-compile-check; a fixed seed, so the same
+  # mutants each run; other seeds for longer runs, fuzz/RUNS.md). The unmutated programs are
+  # compiled by their programs.* tests.
+  find_package(Python3 REQUIRED COMPONENTS Interpreter) # scripts/setup installs it
+  add_test(NAME fuzz.mutants
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/mutants-compile-check
+                   --roopc $<TARGET_FILE:roopc> --test --mutants 1 --seed 1)
+  set_tests_properties(fuzz.mutants PROPERTIES TIMEOUT 3600)
 endif()

@@ -95,14 +95,23 @@ std::string FindUnitFile(const std::string &name, const std::string &inFile,
                          const std::vector<fs::path> &dirs) {
   std::error_code ec;
   const std::string wanted = LowerCase(name) + ".pas";
+  // DOS file names have 8 characters: TP looked for unit U_Code_Clavier in U_CODE_C.PAS
+  const std::string dos = LowerCase(name.substr(0, 8)) + ".pas";
   for (const fs::path &dir : dirs) {
     if (!inFile.empty() && fs::exists(dir / inFile, ec))
       return (dir / inFile).string();
     if (fs::exists(dir / (name + ".pas"), ec))
       return (dir / (name + ".pas")).string();
-    for (const auto &entry : fs::directory_iterator(dir.empty() ? fs::path(".") : dir, ec))
-      if (LowerCase(entry.path().filename().string()) == wanted)
+    std::string truncated;
+    for (const auto &entry : fs::directory_iterator(dir.empty() ? fs::path(".") : dir, ec)) {
+      const std::string file = LowerCase(entry.path().filename().string());
+      if (file == wanted)
         return (dir / entry.path().filename()).string();
+      if (file == dos && truncated.empty())
+        truncated = (dir / entry.path().filename()).string();
+    }
+    if (!truncated.empty())
+      return truncated;
   }
   return {};
 }
@@ -176,6 +185,11 @@ private:
       path = FindUnitFile(u.name.name, {}, {builtinDir_});
       builtin = !path.empty();
     }
+    // a built-in unit using another (Printer uses Dos) finds it beside itself: still built in
+    std::error_code ec;
+    if (!builtin && !path.empty() && !builtinDir_.empty() &&
+        fs::equivalent(fs::path(path).parent_path(), builtinDir_, ec))
+      builtin = true;
     if (path.empty())
       return; // sema reports the unit as not found
     auto file = sources_.AddFile(path);

@@ -252,6 +252,15 @@ std::optional<FileId> Preprocessor::FindInclude(const std::string &name, FileId 
   if (fs::path(name).extension().empty())
     for (std::string n : {name + ".pas", Lower(name) + ".pas", Upper(name) + ".PAS"})
       names.push_back(n);
+  // DOS kept 8 characters of a name and 3 of its extension: {$I LONGNAME1.INC} opened
+  // LONGNAME.INC
+  const fs::path given(name);
+  const std::string stem = given.stem().string(), ext = given.extension().string();
+  if (stem.size() > 8 || ext.size() > 4) {
+    const std::string dos = (given.parent_path() / (stem.substr(0, 8) + ext.substr(0, 4))).string();
+    for (const std::string &n : {dos, Lower(dos), Upper(dos)})
+      names.push_back(n);
+  }
   for (const fs::path &dir : dirs) {
     for (const std::string &n : names) {
       fs::path candidate = dir.empty() ? fs::path(n) : dir / n;

@@ -92,8 +92,8 @@ bool SameType(const Type *a, const Type *b) {
     return SameSignature(a, b);
   case TypeKind::Array:
     return a->openArray && b->openArray && SameType(a->base, b->base);
-  case TypeKind::File:
-    return a->base && b->base && SameType(a->base, b->base);
+  case TypeKind::File: // two `file of T` of the same T, or two untyped `file`s
+    return a->base && b->base ? SameType(a->base, b->base) : !a->base && !b->base;
   default:
     return false;
   }

@@ -99,6 +99,14 @@ TEST_F(PreprocessTest, DosPathsAndUpperCaseNames) {
   EXPECT_EQ(Errors(), "");
 }
 
+// DOS kept 8 characters of a file name and 3 of its extension, so TP opened
+// {$I Definitions.Include} as DEFINITI.INC
+TEST_F(PreprocessTest, LongIncludeNamesFindTheirDosFile) {
+  Write("definiti.inc", "d");
+  EXPECT_EQ(Run("{$I Definitions.Include} e"), "d e");
+  EXPECT_EQ(Errors(), "");
+}
+
 TEST_F(PreprocessTest, MissingInclude) {
   EXPECT_EQ(Run("a\n  {$I nothere.inc} b"), "a b");
   EXPECT_EQ(Errors(), "main.pas:2:3: cannot open include file 'nothere.inc'\n");

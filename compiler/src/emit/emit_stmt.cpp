@@ -392,9 +392,16 @@ void Emitter::forStmt(const ast::ForStmt &s) {
     head = "for (" + v + " = " + start + "; " + v + (s.downto ? " >= " : " <= ") +
            sub(*s.stop, kRelational + 1) + "; " + (s.downto ? "--" : "++") + v + ")";
   } else {
-    // the range's name: the variable's own (a unit's global is written qualified, u::Row)
-    const std::size_t colon = v.rfind("::");
-    const std::string r = (colon == std::string::npos ? v : v.substr(colon + 2)) + "_for";
+    // the range's name: the variable's own (a unit's global is written qualified, u::Row; a
+    // field or an element is named after its record or array: with1.Col, Cells[1])
+    std::size_t from = 0;
+    for (std::size_t k = v.find("::"); k != std::string::npos && k < v.find_first_of(".[");
+         k = v.find("::", k + 2))
+      from = k + 2;
+    std::size_t to = from;
+    while (to < v.size() && (std::isalnum(static_cast<unsigned char>(v[to])) || v[to] == '_'))
+      ++to;
+    const std::string r = v.substr(from, to - from) + "_for";
     head = std::string("for (pas::") + (s.downto ? "ForDownRange " : "ForRange ") + r + "(" + v +
            ", " + expr(*s.start).text + ", " + expr(*s.stop).text + "); " + r + "; " + r +
            ".next())";

@@ -226,24 +226,59 @@ void Checker::checkCase(const ast::CaseStmt &s) {
   checkStmts(s.else_stmts);
 }
 
+// Whether e (checked) is a variable TP 7 takes for a for loop's control variable (checkFor).
+bool Checker::fixedForVariable(const ast::Expr &e) {
+  const ExprInfo &i = infoOf(e);
+  switch (e.kind) {
+  case ast::NodeKind::NameExpr: {
+    if (i.ref == RefKind::WithField && i.withBinding >= 0) {
+      const WithBinding &b = out_.withBindings[static_cast<std::size_t>(i.withBinding)];
+      return !b.readOnly && b.type->kind == TypeKind::Record && b.record &&
+             fixedForVariable(*b.record);
+    }
+    const Symbol *sym = i.symbol;
+    if (!sym || (i.ref != RefKind::Variable && i.ref != RefKind::Parameter))
+      return false;
+    return (sym->kind == Symbol::Kind::Variable && (sym->level == level_ || sym->level == 0)) ||
+           (sym->kind == Symbol::Kind::Parameter && sym->mode == Param::Mode::Value &&
+            sym->level == level_);
+  }
+  case ast::NodeKind::FieldExpr: {
+    const auto &f = ast::Cast<ast::FieldExpr>(e);
+    if (i.ref == RefKind::Variable) // Unit.Name
+      return i.symbol && i.symbol->kind == Symbol::Kind::Variable && i.symbol->level == 0;
+    return i.ref == RefKind::Field && fixedForVariable(*f.base);
+  }
+  case ast::NodeKind::IndexExpr: {
+    const auto &x = ast::Cast<ast::IndexExpr>(e);
+    for (const ast::ExprPtr &ix : x.indices)
+      if (!infoOf(*ix).value)
+        return false;
+    const Type *bt = infoOf(*x.base).type;
+    return i.ref == RefKind::Index && bt && bt->kind == TypeKind::Array &&
+           fixedForVariable(*x.base);
+  }
+  case ast::NodeKind::ParenExpr:
+    return fixedForVariable(*ast::Cast<ast::ParenExpr>(e).inner);
+  default:
+    return false;
+  }
+}
+
 void Checker::checkFor(const ast::ForStmt &s) {
   const Type *vt = checkExpr(*s.var);
-  const ExprInfo &vi = infoOf(*s.var);
   checkExpr(*s.start);
   checkExpr(*s.stop);
   if (IsError(vt))
     return;
-  // TP 7's rule (FPC's -Mtp agrees): a variable identifier that names a variable of the
-  // routine the loop is in (a local, a typed constant, a value parameter) or a global one (of
-  // the program or of a unit, typed constants too); not a field, an element, a var/const
-  // parameter or a variable of an enclosing routine. "Simple local variable" is Delphi's.
-  const Symbol *sym = vi.symbol;
-  const bool simpleName = ast::As<ast::NameExpr>(s.var.get()) != nullptr;
-  const bool valid =
-      sym && ((sym->kind == Symbol::Kind::Variable && (sym->level == level_ || sym->level == 0)) ||
-              (sym->kind == Symbol::Kind::Parameter && sym->mode == Param::Mode::Value &&
-               sym->level == level_));
-  if (!simpleName || vi.ref == RefKind::WithField || !valid) {
+  // TP 7's rule: the control variable has a fixed address, one TP's code generator could
+  // name directly: a variable of the routine the loop is in (a local, a typed constant, a
+  // value parameter) or a global one (of the program or a unit), or a field of one, or an
+  // element at a constant index (Free Pascal's TP mode has the same rule: "record fields are
+  // also allowed in tp7"); not a var/const parameter, a variable of an enclosing routine, a
+  // pointer's target or an element at a variable index. "A simple local variable" is
+  // Delphi's rule.
+  if (!fixedForVariable(*s.var)) {
     diags_.Report(s.var->loc, DiagId::bad_for_variable);
     return;
   }

@@ -99,6 +99,7 @@ private:
   void checkCallStmt(const ast::CallStmt &s);
   void checkCase(const ast::CaseStmt &s);
   void checkFor(const ast::ForStmt &s);
+  bool fixedForVariable(const ast::Expr &e);
   void checkWith(const ast::WithStmt &s);
 
   // ---- check_labels.cpp: labels and goto (labels.hpp)

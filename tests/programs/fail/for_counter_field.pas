@@ -1,18 +1,28 @@
-{ error-at: 14, 16 }
+{ error-at: 18, 20, 22 }
 program ForCounterField;
-{ TP 7: the control variable of a FOR loop is a variable identifier; a
-  field (also one reached through WITH) or an array element is rejected
-  (error 97, invalid FOR control variable). }
+{ TP 7 takes a field of a variable for a FOR control variable (its address
+  is fixed), but not a field reached through a pointer, directly or by
+  WITH, nor one of a VAR parameter: TP's code generator needed a variable
+  it could address directly (error 97, invalid FOR control variable). }
 type
   Cursor = record
     Row, Col: integer;
   end;
+  PCursor = ^Cursor;
 var
   C: Cursor;
-  Cells: array[1..3] of integer;
+  P: PCursor;
+
+procedure Move(var Where: Cursor);
 begin
-  for C.Row := 1 to 3 do Writeln(C.Row);
-  with C do
+  for Where.Row := 1 to 3 do Writeln(Where.Row);
+  with P^ do
     for Col := 1 to 3 do Writeln(Col);
-  Cells[1] := 0;
+  New(P);
+  for P^.Row := 1 to 3 do Writeln(P^.Row);
+  for C.Col := 1 to 2 do Writeln(C.Col);      { a global's field: fine }
+end;
+
+begin
+  Move(C);
 end.

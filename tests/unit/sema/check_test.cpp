@@ -185,27 +185,30 @@ TEST(Check, UnsupportedConstructsGetACleanDiagnostic) {
     EXPECT_NE(msg.find("not supported yet"), std::string::npos) << msg;
 }
 
-TEST(Check, ForLoopVariableMustBeALocalOrGlobalOrdinal) {
-  // TP 7 accepts a global counter in a procedure, and typed constants; not a var parameter,
-  // a variable of the enclosing routine, a field or an element.
+TEST(Check, ForLoopVariableHasAFixedAddress) {
+  // TP 7: a variable of the routine or a global one (typed constants too), or a field of one,
+  // or an element at a constant index; not a var parameter, a variable of the enclosing
+  // routine, a pointer's target or an element at a variable index.
   auto c = CheckSource("program T; type TRec = record n: integer end; var r: real; i: integer;\n"
-               "g: TRec; a: array[1..2] of integer; const k: byte = 0;\n"
+               "g: TRec; a: array[1..2] of integer; pr: ^TRec; const k: byte = 0;\n"
                "procedure P(v: integer; var w: integer); var o: integer;\n"
                "  procedure Q; begin for o := 1 to 2 do end;\n"
                "begin for i := 1 to 2 do; for k := 1 to 2 do; for v := 1 to 2 do;\n"
                "  for w := 1 to 2 do; for o := 1 to 2 do end;\n"
                "begin for r := 1 to 2 do; for i := 1 to 2 do; for g.n := 1 to 2 do;\n"
-               "  for a[1] := 1 to 2 do; with g do for n := 1 to 2 do end.");
+               "  for a[1] := 1 to 2 do; with g do for n := 1 to 2 do;\n"
+               "  for a[i] := 1 to 2 do; for pr^.n := 1 to 2 do; with pr^ do for n := 1 to 2 do end.");
   auto m = c->messages();
   ASSERT_EQ(m.size(), 6u);
   const std::string bad = ": invalid for control variable: it must be a variable of this routine, "
-                          "a value parameter or a global variable";
+                          "a value parameter or a global variable (or a field of one, or an "
+                          "element at a constant index)";
   EXPECT_EQ(m[0], "4" + bad); // o belongs to P, the loop is in Q
   EXPECT_EQ(m[1], "6" + bad); // w is a var parameter
   EXPECT_EQ(m[2], "7: expected an ordinal type, got 'real'");
-  EXPECT_EQ(m[3], "7" + bad); // a field
-  EXPECT_EQ(m[4], "8" + bad); // an element
-  EXPECT_EQ(m[5], "8" + bad); // a field through with
+  EXPECT_EQ(m[3], "9" + bad); // a variable index
+  EXPECT_EQ(m[4], "9" + bad); // a pointer's target
+  EXPECT_EQ(m[5], "9" + bad); // a field of a pointer's target through with
 }
 
 TEST(Check, WithResolvesFieldsFirst) {

@@ -52,6 +52,11 @@ void Checker::run() {
   declarePredefined();
   // used units' interface symbols sit between System and the module's own declarations
   importScope_ = symbols_.pushScope(out_.systemScope, nullptr);
+  // `System.Close(F)`, `System.Delete(S, 1, 1)`: the System unit's name qualifies its
+  // identifiers as any unit's does (objects with a Close method call the standard one so)
+  Symbol *system = symbols_.newSymbol(Symbol::Kind::Module, "System");
+  system->unitScope = out_.systemScope;
+  importScope_->byName["system"] = system;
   out_.globalScope = symbols_.pushScope(importScope_, nullptr);
   scope_ = out_.globalScope;
   if (module_.module_kind == ast::ModuleKind::Unit) {

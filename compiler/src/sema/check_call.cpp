@@ -51,6 +51,17 @@ const Type *Checker::checkCall(const ast::CallExpr *call, const ast::Expr &calle
   }
   if (const auto *fe = ast::As<ast::FieldExpr>(&callee)) {
     Symbol *s = qualifiedSymbol(*fe);
+    if (!s)
+      if (const auto *base = ast::As<ast::NameExpr>(fe->base.get()))
+        if (const ExprInfo &bi = infoOf(*base); bi.symbol && bi.symbol->kind == Symbol::Kind::Module) {
+          // Unit.Name where the unit has no Name
+          diags_.Report(fe->field.loc, DiagId::unknown_identifier,
+                        base->name.name + "." + fe->field.name);
+          if (args)
+            for (const ast::ExprPtr &a : *args)
+              checkExpr(*a);
+          return types_.error();
+        }
     if (!s && procFieldCallee(*fe)) {
       // Rec.Handler(x), P^.OnEvent(x), Obj.Callback: a field of a procedural type, called
       const ast::Expr *savedNoCall = noProcCall_;

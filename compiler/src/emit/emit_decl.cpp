@@ -301,7 +301,9 @@ std::string Emitter::cppType(const Type *t) const {
 
 void Emitter::emitTypeDefinition(const Type *t, const std::string &name) {
   if (t->kind == TypeKind::Enum) {
-    std::string s = "enum " + name + " : std::uint8_t { ";
+    // TP stores an enumeration of more than 256 values in a word
+    std::string s = "enum " + name +
+                    (t->enumerators.size() > 256 ? " : std::uint16_t { " : " : std::uint8_t { ");
     for (std::size_t i = 0; i < t->enumerators.size(); ++i)
       s += (i ? ", " : "") + CppName(t->enumerators[i]);
     w_.line(s + " };");

@@ -364,9 +364,21 @@ std::string Emitter::typedPointer(const Type *to, const ast::Expr &e, const std:
   return "static_cast<" + cppType(to) + ">(" + text + ")";
 }
 
+// An expression where a variable is wanted (the target of :=, a var argument): a pointer
+// variable's typecast Pointer(P) is P's own storage seen as the other pointer type.
+std::string Emitter::lvalue(const ast::Expr &e) {
+  const ExprInfo &i = p_.info(e);
+  if (const auto *c = ast::As<ast::CallExpr>(&e);
+      c && c->args.size() == 1 && i.ref == RefKind::Typecast && i.assignable)
+    return "pas::Reinterpret<" + cppType(i.type) + ">(" + lvalue(*c->args[0]) + ")";
+  return expr(e).text;
+}
+
 std::string Emitter::argument(const ast::Expr &e, const Param *p) {
   if (p && p->mode == Param::Mode::Var && p_.info(e).conversion == Conversion::VarStringProxy)
     return "pas::VarString<" + std::to_string(p->type->maxLen) + ">(" + expr(e).text + ")";
+  if (p && p->mode == Param::Mode::Var)
+    return lvalue(e);
   if (p && p->mode != Param::Mode::Var && p->type && p->type->kind == TypeKind::Pointer)
     return typedPointer(p->type, e, expr(e).text);
   if (p && p->mode != Param::Mode::Var && IsIntegerLike(p->type) &&

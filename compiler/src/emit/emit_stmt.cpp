@@ -265,7 +265,7 @@ void Emitter::assign(const ast::AssignStmt &s) {
   if (ti.ref == RefKind::FunctionResult)
     target = CppName(ti.routine->name) + "_result";
   else
-    target = expr(*s.target).text;
+    target = lvalue(*s.target);
   // 8- and 16-bit integer targets narrow as TP stores them, so the value may be computed
   // modulo 2^16 (no cast needed on i := i + 1)
   const Type *tt = ti.type;

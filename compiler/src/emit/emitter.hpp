@@ -63,6 +63,7 @@ private:
   void emitVar(const ast::VarDecl &d, DeclMode mode);
   std::string qualify(const std::string &unit, const std::string &name) const;
   std::string memberType(const sema::Type *owner, const sema::Type *member);
+  std::string lvalue(const ast::Expr &e);
   bool memberTypeClashes(const sema::Type *owner, const std::string &text) const;
   std::unordered_map<const sema::Field *, std::string> fieldAliases_; // see emitTypeDefinition
   void preamble(const std::string &what);

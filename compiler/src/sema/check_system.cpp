@@ -356,6 +356,9 @@ const Type *Checker::checkOtherTypecast(const ast::Expr &callee, const Type *tar
                     from->kind == TypeKind::Nil;
   if (ptrT && ptrF) {
     info.ref = RefKind::Typecast;
+    // Pointer(P) of a pointer variable is itself a variable (TP's variable typecast): it
+    // can be assigned to and passed for a var parameter (`var Res: Pointer`)
+    info.assignable = infoOf(arg).assignable && from->kind != TypeKind::Nil;
     return target;
   }
   const ExprInfo &ai = infoOf(arg);
@@ -439,8 +442,9 @@ std::optional<Checker::Layout> Checker::CppLayout(const Type *t) const {
   }
   case TypeKind::Boolean:
   case TypeKind::Char:
-  case TypeKind::Enum:
     return Layout{1, 1};
+  case TypeKind::Enum: // a word when it has more than 256 values
+    return t->enumerators.size() > 256 ? Layout{2, 2} : Layout{1, 1};
   case TypeKind::Subrange: {
     const Type *b = OrdinalBase(t);
     if (b && b->kind == TypeKind::Integer) {

@@ -233,3 +233,22 @@ TEST(Check, ErroneousTreesDoNotCascade) {
   ASSERT_EQ(m.size(), 3u) << m[0];
   EXPECT_EQ(m[1], "2: unknown identifier 'nosuch'");
 }
+
+namespace roopc::sema {
+namespace {
+
+// TP stores an enumeration of more than 256 values in a word (Dos Navigator's command list);
+// the C++ enum gets std::uint16_t and SizeOf folds to 2.
+TEST(Check, LargeEnumerationsTakeAWord) {
+  std::string values;
+  for (int i = 0; i < 300; ++i)
+    values += (i ? ", e" : "e") + std::to_string(i);
+  auto c = CheckSource("program T; type Small = (a, b); Big = (" + values +
+                       ");\nconst SB = SizeOf(Big); SS = SizeOf(Small); begin end.");
+  ASSERT_TRUE(c->messages().empty()) << c->messages()[0];
+  EXPECT_EQ(c->global("SB")->value.ord, 2);
+  EXPECT_EQ(c->global("SS")->value.ord, 1);
+}
+
+} // namespace
+} // namespace roopc::sema

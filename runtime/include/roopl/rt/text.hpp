@@ -303,6 +303,7 @@ inline void BlockWrite(IOArg f, Untyped buf, long long count) {
 
 /// SetTextBuf(f, buf[, size]): TP's text buffer; stdio buffers here, so it changes nothing.
 template <class B> void SetTextBuf(FileRec &, B &, long long = 0) {}
+inline void SetTextBuf(FileRec &, Untyped, long long = 0) {} // SetTextBuf(F, P^, Size)
 
 /// IOResult: the code of the last I/O error under {$I-}, 0 if none; reading it clears it.
 integer IOResult();

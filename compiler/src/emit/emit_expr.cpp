@@ -236,8 +236,13 @@ CppExpr Emitter::exprCore(const ast::Expr &e, bool loose) {
       return {sub(*d->operand, kPostfix) + "->" + field};
     return {sub(*f.base, kPostfix) + "." + field};
   }
-  case ast::NodeKind::DerefExpr:
-    return {"*" + sub(*ast::Cast<ast::DerefExpr>(e).operand, kUnary), kUnary};
+  case ast::NodeKind::DerefExpr: {
+    const auto &d = ast::Cast<ast::DerefExpr>(e);
+    const Type *pt = p_.info(*d.operand).type;
+    if (pt && pt->kind == TypeKind::Pointer && !pt->base) // P^ of an untyped pointer
+      return {"pas::UntypedAt(" + expr(*d.operand).text + ")", kPostfix};
+    return {"*" + sub(*d.operand, kUnary), kUnary};
+  }
   case ast::NodeKind::NilLiteral:
     return {"nullptr"};
   case ast::NodeKind::SetExpr: {
@@ -344,7 +349,7 @@ std::string Emitter::typedPointer(const Type *to, const ast::Expr &e, const std:
   if (!to || to->kind != TypeKind::Pointer || !to->base || !from ||
       from->kind != TypeKind::Pointer || from->base)
     return text;
-  if (const ast::Expr *x = AddressOperand(e, p_)) {
+  if (const ast::Expr *x = AddressOperand(e, p_); x && !AddressOperand(*x, p_)) { // not @@P
     const Type *xt = p_.info(*x).type;
     if (xt && xt->kind != TypeKind::Procedural && xt->kind != TypeKind::Void &&
         p_.info(*x).ref != RefKind::ProcValue) {
@@ -359,7 +364,21 @@ std::string Emitter::typedPointer(const Type *to, const ast::Expr &e, const std:
   return "static_cast<" + cppType(to) + ">(" + text + ")";
 }
 
+// An expression where a variable is wanted (the target of :=, a var argument): a pointer
+// variable's typecast Pointer(P) is P's own storage seen as the other pointer type.
+std::string Emitter::lvalue(const ast::Expr &e) {
+  const ExprInfo &i = p_.info(e);
+  if (const auto *c = ast::As<ast::CallExpr>(&e);
+      c && c->args.size() == 1 && i.ref == RefKind::Typecast && i.assignable)
+    return "pas::Reinterpret<" + cppType(i.type) + ">(" + lvalue(*c->args[0]) + ")";
+  return expr(e).text;
+}
+
 std::string Emitter::argument(const ast::Expr &e, const Param *p) {
+  if (p && p->mode == Param::Mode::Var && p_.info(e).conversion == Conversion::VarStringProxy)
+    return "pas::VarString<" + std::to_string(p->type->maxLen) + ">(" + expr(e).text + ")";
+  if (p && p->mode == Param::Mode::Var)
+    return lvalue(e);
   if (p && p->mode != Param::Mode::Var && p->type && p->type->kind == TypeKind::Pointer)
     return typedPointer(p->type, e, expr(e).text);
   if (p && p->mode != Param::Mode::Var && IsIntegerLike(p->type) &&
@@ -597,6 +616,9 @@ CppExpr Emitter::constArray(const ast::SetExpr &e) {
 // @x and Addr(x): &x; a routine's or procedural variable's address as a pointer.
 CppExpr Emitter::addressOf(const ast::Expr &x) {
   const ExprInfo &xi = p_.info(x);
+  // @@P: the procedural variable's own address
+  if (const auto *u = ast::As<ast::UnaryExpr>(&x); u && u->op == ast::UnaryOp::AddressOf)
+    return {"static_cast<void *>(&" + sub(*u->operand, kUnary) + ")"};
   if (xi.ref == RefKind::ProcValue && xi.routine)
     return {"reinterpret_cast<void *>(&" + routineRef(*xi.routine) + ")"};
   if (xi.type && xi.type->kind == TypeKind::Procedural)

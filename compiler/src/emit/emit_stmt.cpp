@@ -248,12 +248,24 @@ bool Emitter::appendablePart(const ast::Expr &e, const Symbol *target) const {
 void Emitter::assign(const ast::AssignStmt &s) {
   if (appendAssign(s))
     return;
+  // `@P := Ptr`: the procedural variable P takes the routine address Ptr holds
+  if (const auto *u = ast::As<ast::UnaryExpr>(s.target.get());
+      u && u->op == ast::UnaryOp::AddressOf) {
+    const Type *vt = p_.info(*s.value).type;
+    const std::string v = expr(*u->operand).text;
+    if (vt && vt->kind == TypeKind::Nil)
+      w_.line(v + " = nullptr;");
+    else
+      w_.line(v + " = reinterpret_cast<" + cppType(p_.info(*u->operand).type) + ">(" +
+              expr(*s.value).text + ");");
+    return;
+  }
   const ExprInfo &ti = p_.info(*s.target);
   std::string target;
   if (ti.ref == RefKind::FunctionResult)
     target = CppName(ti.routine->name) + "_result";
   else
-    target = expr(*s.target).text;
+    target = lvalue(*s.target);
   // 8- and 16-bit integer targets narrow as TP stores them, so the value may be computed
   // modulo 2^16 (no cast needed on i := i + 1)
   const Type *tt = ti.type;
@@ -380,7 +392,16 @@ void Emitter::forStmt(const ast::ForStmt &s) {
     head = "for (" + v + " = " + start + "; " + v + (s.downto ? " >= " : " <= ") +
            sub(*s.stop, kRelational + 1) + "; " + (s.downto ? "--" : "++") + v + ")";
   } else {
-    const std::string r = v + "_for";
+    // the range's name: the variable's own (a unit's global is written qualified, u::Row; a
+    // field or an element is named after its record or array: with1.Col, Cells[1])
+    std::size_t from = 0;
+    for (std::size_t k = v.find("::"); k != std::string::npos && k < v.find_first_of(".[");
+         k = v.find("::", k + 2))
+      from = k + 2;
+    std::size_t to = from;
+    while (to < v.size() && (std::isalnum(static_cast<unsigned char>(v[to])) || v[to] == '_'))
+      ++to;
+    const std::string r = v.substr(from, to - from) + "_for";
     head = std::string("for (pas::") + (s.downto ? "ForDownRange " : "ForRange ") + r + "(" + v +
            ", " + expr(*s.start).text + ", " + expr(*s.stop).text + "); " + r + "; " + r +
            ".next())";

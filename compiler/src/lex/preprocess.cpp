@@ -1,7 +1,10 @@
-// The preprocessor: walks the lexed tokens and their leading trivia in order, keeps a stack of
-// conditional-compilation states, splices {$I file} includes (lexed on demand, recursively,
-// with a depth limit) and drops tokens and comments of inactive branches. Trivia stay attached
-// to the token that follows them in the output, so comments still reach the AST.
+// The preprocessor: pulls the tokens of a file and their leading trivia from the lexer one by
+// one, keeps a stack of conditional-compilation states, splices {$I file} includes (lexed the
+// same way, recursively, with a depth limit) and drops tokens and comments of inactive branches.
+// Trivia stay attached to the token that follows them in the output, so comments still reach
+// the AST. The source ends at the first active `end` `.` (the program's or unit's final
+// `end.`, in the main file or in an include file), as in Turbo Pascal, whose compiler read no
+// further: nothing after it is lexed, and open conditionals there are not errors.
 #include "lex/preprocess.hpp"
 
 #include "lex/lex.hpp"
@@ -53,7 +56,7 @@ public:
   Preprocessor(SourceManager &sources, diag::DiagnosticEngine &diags,
                const PreprocessOptions &options, TokenizedBuffer &out)
       : sources_(sources), diags_(diags), options_(options), out_(out) {
-    for (const char *d : {"VER70", "MSDOS", "CPU86", "ROOPL"})
+    for (const char *d : {"VER70", "MSDOS", "CPU86"})
       defines_.insert(d);
     for (const std::string &d : options.defines)
       defines_.insert(Upper(d));
@@ -62,11 +65,8 @@ public:
       switches_[c] = std::string_view("ADEILSVXY").find(c) != std::string_view::npos;
   }
 
-  void Process(const TokenizedBuffer &in, int depth);
-  void Finish(SourceLoc end);
-  // For a buffer that needs no rewriting (NeedsRewrite false): checks its directives and
-  // reports what the full pass would report, without copying any token.
-  void CheckDirectives(const TokenizedBuffer &in);
+  void Process(FileId file, int depth);
+  void Finish();
 
 private:
   bool Active() const { return conds_.empty() || conds_.back().active; }
@@ -93,16 +93,32 @@ private:
   std::vector<Cond> conds_;
   std::vector<Trivia> pending_;
   std::vector<FileId> include_stack_;
+  TokenKind last_emitted_ = TokenKind::EndOfFile;
+  bool ended_ = false;  // the final `end.` was emitted
+  SourceLoc end_loc_{}; // where the EndOfFile token goes
 };
 
-void Preprocessor::Process(const TokenizedBuffer &in, int depth) {
-  for (const Token &tok : in.tokens()) {
-    for (std::uint32_t i = tok.trivia_begin; i < tok.trivia_end; ++i)
-      HandleTrivia(in.trivia()[i], depth);
-    if (tok.kind == TokenKind::EndOfFile)
-      break;
-    if (Active())
-      EmitToken(in, tok);
+void Preprocessor::Process(FileId file, int depth) {
+  TokenStream in(sources_, file, diags_, out_.memory());
+  while (!ended_) {
+    const Token &tok = in.Next();
+    for (std::uint32_t i = tok.trivia_begin; i < tok.trivia_end && !ended_; ++i)
+      HandleTrivia(in.buffer().trivia()[i], depth);
+    if (ended_) // an include file held the final `end.`
+      return;
+    if (tok.kind == TokenKind::EndOfFile) {
+      if (depth == 0)
+        end_loc_ = tok.loc;
+      return;
+    }
+    if (!Active())
+      continue;
+    EmitToken(in.buffer(), tok);
+    if (tok.kind == TokenKind::Dot && last_emitted_ == TokenKind::KwEnd) {
+      ended_ = true;
+      end_loc_ = {tok.loc.file, tok.loc.offset + tok.length};
+    }
+    last_emitted_ = tok.kind;
   }
 }
 
@@ -129,37 +145,13 @@ void Preprocessor::EmitToken(const TokenizedBuffer &in, const Token &tok) {
   out_.AddToken(copy);
 }
 
-void Preprocessor::CheckDirectives(const TokenizedBuffer &in) {
-  for (const Trivia &t : in.trivia())
-    if (t.kind == Trivia::Kind::Directive) {
-      HandleTrivia(t, 0);
-      pending_.clear();
-    }
-}
-
-// Whether preprocessing can change the token stream: a conditional can drop tokens and an
-// include adds them. Without either, every token and every comment stays where it is.
-bool NeedsRewrite(const TokenizedBuffer &in) {
-  for (const Trivia &t : in.trivia()) {
-    if (t.kind != Trivia::Kind::Directive)
-      continue;
-    const std::string &name = t.directive_name;
-    if (name == "IFDEF" || name == "IFNDEF" || name == "IFOPT" || name == "ELSE" ||
-        name == "ENDIF")
-      return true;
-    if (name == "I" && !t.directive_argument.empty() && t.directive_argument[0] != '+' &&
-        t.directive_argument[0] != '-')
-      return true;
-  }
-  return false;
-}
-
-void Preprocessor::Finish(SourceLoc end) {
-  for (const Cond &c : conds_)
-    diags_.Report(c.loc, DiagId::unterminated_conditional, c.name);
+void Preprocessor::Finish() {
+  if (!ended_)
+    for (const Cond &c : conds_)
+      diags_.Report(c.loc, DiagId::unterminated_conditional, c.name);
   Token eof;
   eof.kind = TokenKind::EndOfFile;
-  eof.loc = end;
+  eof.loc = end_loc_;
   eof.space_before = true;
   eof.trivia_begin = static_cast<std::uint32_t>(out_.trivia().size());
   for (Trivia &t : pending_)
@@ -227,11 +219,6 @@ void Preprocessor::HandleTrivia(const Trivia &t, int depth) {
     Include(t, depth);
   } else if (IsSwitchLetter(name) || name == "M" || name == "L" || name == "C") {
     HandleSwitches(t);
-  } else if (name == "ROOPL") {
-    // roopc's own directives (TP rejects them: write {$IFDEF ROOPL} {$ROOPL ...} {$ENDIF}),
-    // read by the driver from the module's directives
-    if (Upper(word) != "NATIVELAYOUT")
-      diags_.Report(t.loc, DiagId::unknown_roopl_directive, word);
   } else {
     diags_.Report(t.loc, DiagId::unknown_directive, name);
   }
@@ -265,6 +252,15 @@ std::optional<FileId> Preprocessor::FindInclude(const std::string &name, FileId 
   if (fs::path(name).extension().empty())
     for (std::string n : {name + ".pas", Lower(name) + ".pas", Upper(name) + ".PAS"})
       names.push_back(n);
+  // DOS kept 8 characters of a name and 3 of its extension: {$I LONGNAME1.INC} opened
+  // LONGNAME.INC
+  const fs::path given(name);
+  const std::string stem = given.stem().string(), ext = given.extension().string();
+  if (stem.size() > 8 || ext.size() > 4) {
+    const std::string dos = (given.parent_path() / (stem.substr(0, 8) + ext.substr(0, 4))).string();
+    for (const std::string &n : {dos, Lower(dos), Upper(dos)})
+      names.push_back(n);
+  }
   for (const fs::path &dir : dirs) {
     for (const std::string &n : names) {
       fs::path candidate = dir.empty() ? fs::path(n) : dir / n;
@@ -297,34 +293,23 @@ void Preprocessor::Include(const Trivia &t, int depth) {
     diags_.Report(t.loc, DiagId::include_too_deep, kMaxIncludeDepth);
     return;
   }
-  TokenizedBuffer included = Lex(sources_, *file, diags_, out_.memory());
   include_stack_.push_back(t.loc.file);
-  Process(included, depth + 1);
+  Process(*file, depth + 1);
   include_stack_.pop_back();
 }
 
 } // namespace
 
-TokenizedBuffer Preprocess(const TokenizedBuffer &input, SourceManager &sources,
-                           diag::DiagnosticEngine &diags, const PreprocessOptions &options) {
-  TokenizedBuffer out(sources, input.memory());
-  out.ReserveTokens(input.tokens().size() + 1); // includes may add more, usually none
+TokenizedBuffer Preprocess(FileId file, SourceManager &sources, diag::DiagnosticEngine &diags,
+                           const PreprocessOptions &options, std::pmr::memory_resource *memory) {
+  TokenizedBuffer out(sources, memory);
+  // Pascal averages well over 4 bytes of source per token (spaces and comments included);
+  // includes may add more, usually none
+  out.ReserveTokens(sources.Text(file).size() / 4 + 16);
   Preprocessor pp(sources, diags, options, out);
-  pp.Process(input, 0);
-  SourceLoc end = input.tokens().empty() ? SourceLoc{} : input.tokens().back().loc;
-  pp.Finish(end);
+  pp.Process(file, 0);
+  pp.Finish();
   return out;
-}
-
-TokenizedBuffer Preprocess(TokenizedBuffer &&input, SourceManager &sources,
-                           diag::DiagnosticEngine &diags, const PreprocessOptions &options) {
-  if (NeedsRewrite(input))
-    return Preprocess(static_cast<const TokenizedBuffer &>(input), sources, diags, options);
-  // The usual file: the output would be a copy of the input (a fifth of lexing's time).
-  TokenizedBuffer unused(sources, input.memory());
-  Preprocessor pp(sources, diags, options, unused);
-  pp.CheckDirectives(input);
-  return std::move(input);
 }
 
 } // namespace roopc::lex

@@ -206,10 +206,9 @@ std::unique_ptr<ast::Module> ParseFile(SourceManager &sources, FileId file,
   auto scratch = std::make_shared<Arena>(ExpectedTokenBytes(sources.Text(file).size()));
   std::unique_ptr<ast::Module> module;
   {
-    lex::TokenizedBuffer tokens = [&] {
-      lex::TokenizedBuffer raw = lex::Lex(sources, file, diags, scratch.get());
-      return lex::Preprocess(std::move(raw), sources, diags, options.preprocess);
-    }();
+    // lexed on demand up to the final `end.` (lex/README.md)
+    lex::TokenizedBuffer tokens =
+        lex::Preprocess(file, sources, diags, options.preprocess, scratch.get());
     module = Parse(tokens, diags, options);
   }
   scratch->Reset();

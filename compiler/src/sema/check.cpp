@@ -56,6 +56,11 @@ void Checker::run() {
   declarePredefined();
   // used units' interface symbols sit between System and the module's own declarations
   importScope_ = symbols_.pushScope(out_.systemScope, nullptr);
+  // `System.Close(F)`, `System.Delete(S, 1, 1)`: the System unit's name qualifies its
+  // identifiers as any unit's does (objects with a Close method call the standard one so)
+  Symbol *system = symbols_.newSymbol(Symbol::Kind::Module, "System");
+  system->unitScope = out_.systemScope;
+  importScope_->byName["system"] = system;
   out_.globalScope = symbols_.pushScope(importScope_, nullptr);
   scope_ = out_.globalScope;
   if (module_.module_kind == ast::ModuleKind::Unit) {
@@ -156,6 +161,8 @@ void Checker::checkUses(const std::vector<ast::UsedUnit> &uses) {
         unitScope->byName[Lower(s->name)] = s;
         unitScope->ordered.push_back(s);
       }
+    if (found->builtinUnit)
+      builtinUnits_.insert(Lower(found->unitName));
     Symbol *m = symbols_.newSymbol(Symbol::Kind::Module, found->unitName);
     m->unitScope = unitScope;
     m->unit = Lower(found->unitName);
@@ -182,14 +189,18 @@ Symbol *Checker::declare(Symbol::Kind kind, const ast::Ident &name) {
 
 void Checker::checkBlock(const ast::Block &block) {
   labels_.emplace_back();
+  std::vector<int> savedBarriers;
+  savedBarriers.swap(jumpBarriers_);
   checkDecls(block.decls);
   checkUnresolvedForwards(scope_);
   if (block.body) {
     stmtDepth_ = 0;
     checkStmts(block.body->stmts);
+    finishLabels();
   } else if (block.asm_body) {
     notSupported(block.asm_body->loc, "an assembler routine");
   }
+  jumpBarriers_.swap(savedBarriers);
   labels_.pop_back();
 }
 
@@ -386,14 +397,6 @@ void Checker::checkVarDecl(const ast::VarDecl &d) {
     syms.push_back(s);
   }
   out_.declared[d.id] = std::move(syms);
-}
-
-void Checker::checkLabelDecl(const ast::LabelDecl &d) {
-  if (labels_.empty())
-    return; // outside a block (the parser has reported it)
-  for (const ast::Ident &l : d.labels)
-    if (!labels_.back().insert(Lower(l.name)).second)
-      diags_.Report(l.loc, DiagId::duplicate_identifier, l.name);
 }
 
 Routine *Checker::makeRoutine(const ast::RoutineHeading &h) {

@@ -121,6 +121,10 @@ struct CheckedProgram {
   std::string runtimeHeader;
   // The data layout the module was checked in (SizeOf's sizes; the emitter's storage types).
   DataLayout layout = DataLayout::Turbo;
+  // A unit of the built-in unit directory (Crt, Dos, Printer, roopl, ...): its routines'
+  // var parameters of string types take every string type, as TP's standard routines do.
+  // Set by the driver.
+  bool builtinUnit = false;
 
   const ExprInfo &info(const ast::Expr &e) const { return exprs[e.id]; }
   const Type *typeOfNode(const ast::TypeNode &t) const { return typeOf[t.id]; }

@@ -51,6 +51,17 @@ const Type *Checker::checkCall(const ast::CallExpr *call, const ast::Expr &calle
   }
   if (const auto *fe = ast::As<ast::FieldExpr>(&callee)) {
     Symbol *s = qualifiedSymbol(*fe);
+    if (!s)
+      if (const auto *base = ast::As<ast::NameExpr>(fe->base.get()))
+        if (const ExprInfo &bi = infoOf(*base); bi.symbol && bi.symbol->kind == Symbol::Kind::Module) {
+          // Unit.Name where the unit has no Name
+          diags_.Report(fe->field.loc, DiagId::unknown_identifier,
+                        base->name.name + "." + fe->field.name);
+          if (args)
+            for (const ast::ExprPtr &a : *args)
+              checkExpr(*a);
+          return types_.error();
+        }
     if (!s && procFieldCallee(*fe)) {
       // Rec.Handler(x), P^.OnEvent(x), Obj.Callback: a field of a procedural type, called
       const ast::Expr *savedNoCall = noProcCall_;
@@ -153,8 +164,11 @@ const Type *Checker::checkUserCall(const ast::Expr &callee, Routine *r,
         checkExpr(*a);
     return r->result ? r->result : types_.voidType();
   }
+  const bool savedAnyVarString = anyVarString_;
+  anyVarString_ = r->symbol && builtinUnits_.count(Lower(r->symbol->unit)) != 0;
   for (std::size_t i = 0; i < n; ++i)
     checkArgument(*(*args)[i], r->params[i], i, r->name);
+  anyVarString_ = savedAnyVarString;
   info.ref = RefKind::RoutineCall;
   info.routine = r;
   return r->result ? r->result : types_.voidType();

@@ -187,6 +187,14 @@ void Checker::checkArgument(const ast::Expr &a, const Param &p, std::size_t i,
         diags_.Report(a.loc, DiagId::var_arg_type, quote(p.type), quote(at));
       return;
     }
+    // {$V-} (TP's relaxed var-string checking), and always for the routines of the built-in
+    // units (FSplit's DirStr, NameStr, ExtStr): a var parameter of a string type takes a
+    // string variable of any maximum length
+    if (p.type->kind == TypeKind::String && !IsError(at) && at->kind == TypeKind::String &&
+        at->maxLen != p.type->maxLen && (anyVarString_ || !switchOn(a.loc, "V", true))) {
+      infoOf(a).conversion = Conversion::VarStringProxy;
+      return;
+    }
     // a var parameter of an object type takes a descendant too
     if (!SameType(p.type, at) &&
         !(p.type->kind == TypeKind::Object && IsObjectDescendant(at, p.type)))
@@ -231,6 +239,24 @@ const Type *Checker::checkAddressOf(const ast::Expr &x, ExprInfo &info, SourceLo
     ExprInfo &xi = infoOf(x);
     xi.type = procValue(s, xi, loc);
     info.ref = RefKind::Value;
+    return types_.untypedPointer();
+  }
+  // @@P of a procedural variable P: the address of the variable itself (@P is the address of
+  // the routine it holds)
+  if (const auto *inner = ast::As<ast::UnaryExpr>(&x); inner && inner->op == ast::UnaryOp::AddressOf) {
+    const ast::Expr *savedNoCall = noProcCall_;
+    noProcCall_ = inner->operand.get();
+    const Type *pt = checkExpr(*inner->operand);
+    noProcCall_ = savedNoCall;
+    if (IsError(pt))
+      return pt;
+    if (pt->kind != TypeKind::Procedural || !infoOf(*inner->operand).assignable) {
+      diags_.Report(loc, DiagId::address_needs_variable);
+      return types_.error();
+    }
+    ExprInfo &xi = infoOf(x);
+    xi.type = types_.untypedPointer();
+    xi.ref = RefKind::Value;
     return types_.untypedPointer();
   }
   const ast::Expr *savedNoCall = noProcCall_;
@@ -333,6 +359,9 @@ const Type *Checker::checkOtherTypecast(const ast::Expr &callee, const Type *tar
                     from->kind == TypeKind::Nil;
   if (ptrT && ptrF) {
     info.ref = RefKind::Typecast;
+    // Pointer(P) of a pointer variable is itself a variable (TP's variable typecast): it
+    // can be assigned to and passed for a var parameter (`var Res: Pointer`)
+    info.assignable = infoOf(arg).assignable && from->kind != TypeKind::Nil;
     return target;
   }
   const ExprInfo &ai = infoOf(arg);

@@ -1,8 +1,11 @@
 // The Dos unit over POSIX: dates, times, directory search, file attributes, environment.
 #include <roopl/units/dos.hpp>
 
+#include "fileio.hpp"
+
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <cstdlib>
 #include <cstring>
 #include <ctime>
@@ -81,6 +84,10 @@ pas::longint dos_time(std::time_t when) {
   return pack(t);
 }
 
+struct DosState;
+DosState &dos_state();
+pas::byte remembered_attributes(const std::string &path, pas::byte derived);
+
 pas::byte attributes(const std::string &path, const struct stat &st) {
   pas::byte a = 0;
   if (S_ISDIR(st.st_mode))
@@ -92,7 +99,7 @@ pas::byte attributes(const std::string &path, const struct stat &st) {
   std::string base = fs::path(path).filename().string();
   if (!base.empty() && base[0] == '.' && base != "." && base != "..")
     a |= Hidden;
-  return a;
+  return remembered_attributes(path, a);
 }
 
 struct Found {
@@ -107,6 +114,9 @@ struct Found {
 /// and the last Exec's exit code.
 struct DosState {
   std::map<std::uint32_t, std::vector<Found>> open;
+  // Hidden, SysFile and Archive as SetFAttr set them, by canonical host path (the host
+  // cannot keep them; ReadOnly is the host's write permission).
+  std::map<std::string, pas::byte> set_attr;
   std::uint32_t next_id = 1;
   bool cbreak = true;
   bool verify = false;
@@ -142,7 +152,41 @@ void deliver(SearchRec &s) {
   DosError = 0;
 }
 
-std::string file_name(const pas::FileRec &f) { return host(pas::StrArg(reinterpret_cast<const pas::Char *>(f.name_), static_cast<int>(std::strlen(f.name_)))); }
+// ---- FileRec-based routines (GetFAttr, SetFAttr, GetFTime, SetFTime) --------------------
+
+std::string canonical(const std::string &path) {
+  std::error_code ec;
+  fs::path p = fs::weakly_canonical(fs::absolute(path, ec), ec);
+  return ec ? path : p.string();
+}
+
+pas::byte remembered_attributes(const std::string &path, pas::byte derived) {
+  const auto &table = dos_state().set_attr;
+  if (table.empty())
+    return derived;
+  auto it = table.find(canonical(path));
+  if (it == table.end())
+    return derived;
+  constexpr pas::byte kept = Hidden | SysFile | Archive;
+  return static_cast<pas::byte>((derived & ~kept) | (it->second & kept));
+}
+
+/// The file variable behind an untyped `var F` of GetFAttr & co.
+pas::FileRec &file_of(pas::Untyped f) { return *static_cast<pas::FileRec *>(f.p); }
+
+/// The host path of a file variable's name; DOS's error for a name that is not there.
+int locate(const pas::FileRec &f, std::string &path, struct stat &st) {
+  path = pas::detail::host_path(pas::detail::file_name(f).c_str());
+  if (path.empty())
+    return 3; // DOS: an empty name is no path
+  if (stat(path.c_str(), &st) == 0)
+    return 0;
+  if (errno != ENOENT)
+    return errno == ENOTDIR ? 3 : 5;
+  std::error_code ec;
+  const fs::path parent = fs::path(path).parent_path();
+  return parent.empty() || fs::is_directory(parent, ec) ? 2 : 3;
+}
 
 } // namespace
 
@@ -189,17 +233,27 @@ void UnpackTime(pas::longint packed, DateTime &t) {
   t.Sec = static_cast<pas::word>((time & 0x1F) * 2);
 }
 
-void GetFTime(pas::FileRec &f, pas::longint &time) {
+void GetFTime(pas::Untyped F, pas::longint &Time) {
+  pas::FileRec &f = file_of(F);
+  std::FILE *fp = f.mode() == pas::FileRec::Mode::Closed ? nullptr : pas::detail::stream(f);
   struct stat st{};
-  bool ok = f.fp_ ? fstat(fileno(f.fp_), &st) == 0 : stat(file_name(f).c_str(), &st) == 0;
-  DosError = ok ? 0 : 6; // invalid handle
-  if (ok)
-    time = dos_time(st.st_mtime);
+  if (!fp || fstat(fileno(fp), &st) != 0) {
+    DosError = 6; // invalid handle: TP asks DOS for the time of the open file
+    return;
+  }
+  Time = dos_time(st.st_mtime);
+  DosError = 0;
 }
 
-void SetFTime(pas::FileRec &f, pas::longint time) {
+void SetFTime(pas::Untyped F, pas::longint Time) {
+  pas::FileRec &f = file_of(F);
+  std::FILE *fp = f.mode() == pas::FileRec::Mode::Closed ? nullptr : pas::detail::stream(f);
+  if (!fp) {
+    DosError = 6;
+    return;
+  }
   DateTime d{};
-  UnpackTime(time, d);
+  UnpackTime(Time, d);
   std::tm t{};
   t.tm_year = d.Year - 1900;
   t.tm_mon = d.Month - 1;
@@ -208,33 +262,40 @@ void SetFTime(pas::FileRec &f, pas::longint time) {
   t.tm_min = d.Min;
   t.tm_sec = d.Sec;
   t.tm_isdst = -1;
-  timeval tv[2] = {{std::mktime(&t), 0}, {std::mktime(&t), 0}};
-  if (f.fp_)
-    std::fflush(f.fp_);
-  DosError = utimes(file_name(f).c_str(), tv) == 0 ? 0 : 6;
+  const std::time_t when = std::mktime(&t);
+  // what was written so far reaches the file first, so closing it does not change the time
+  std::fflush(fp);
+  const struct timespec times[2] = {{when, 0}, {when, 0}};
+  DosError = futimens(fileno(fp), times) == 0 ? 0 : 5;
 }
 
-void GetFAttr(pas::FileRec &f, pas::word &attr) {
-  std::string path = file_name(f);
+void GetFAttr(pas::Untyped F, pas::word &Attr) {
+  std::string path;
   struct stat st{};
-  if (stat(path.c_str(), &st) != 0) {
-    DosError = errno == ENOENT ? 2 : 3;
+  DosError = static_cast<pas::integer>(locate(file_of(F), path, st));
+  if (DosError == 0)
+    Attr = attributes(path, st);
+}
+
+void SetFAttr(pas::Untyped F, pas::word Attr) {
+  std::string path;
+  struct stat st{};
+  DosError = static_cast<pas::integer>(locate(file_of(F), path, st));
+  if (DosError != 0)
     return;
-  }
-  attr = attributes(path, st);
-  DosError = 0;
-}
-
-void SetFAttr(pas::FileRec &f, pas::word attr) {
-  std::string path = file_name(f);
-  struct stat st{};
-  if (stat(path.c_str(), &st) != 0) {
-    DosError = 2;
+  // DOS refuses to make a file a directory or a volume label, and to change a directory's
+  // attributes (other than ReadOnly/Hidden/System/Archive, which it ignores there)
+  if ((Attr & (Directory | VolumeID)) != 0) {
+    DosError = 5;
     return;
   }
   mode_t m = st.st_mode & 07777;
-  m = (attr & ReadOnly) ? (m & ~static_cast<mode_t>(0222)) : (m | S_IWUSR);
-  DosError = chmod(path.c_str(), m) == 0 ? 0 : 5;
+  m = (Attr & ReadOnly) ? (m & ~static_cast<mode_t>(0222)) : (m | S_IWUSR);
+  if (chmod(path.c_str(), m) != 0) {
+    DosError = 5;
+    return;
+  }
+  dos_state().set_attr[canonical(path)] = static_cast<pas::byte>(Attr & (Hidden | SysFile | Archive));
 }
 
 void FindFirst(pas::StrArg path, pas::word attr, SearchRec &s) {

@@ -128,6 +128,40 @@ std::string host_path(const char *name) {
   return out.string();
 }
 
+Array<Char, 0, 79> &view_name(FileRec &f) {
+  return f.kind_ == FileRec::Kind::Text ? f.tp_.text.Name : f.tp_.file.Name;
+}
+const Array<Char, 0, 79> &view_name(const FileRec &f) {
+  return f.kind_ == FileRec::Kind::Text ? f.tp_.text.Name : f.tp_.file.Name;
+}
+
+void set_view_name(FileRec &f, const char *name) {
+  Array<Char, 0, 79> &v = view_name(f);
+  std::size_t n = std::strlen(name);
+  if (n > 79)
+    n = 79;
+  for (std::size_t i = 0; i < 80; ++i)
+    v.e[i] = i < n ? static_cast<Char>(name[i]) : Char(0);
+}
+
+std::string file_name(const FileRec &f) {
+  const Array<Char, 0, 79> &v = view_name(f);
+  std::string view;
+  for (int i = 0; i < 80 && v.e[i] != 0; ++i)
+    view.push_back(static_cast<char>(v.e[i]));
+  const std::size_t n = std::strlen(f.name_);
+  // the view holds the first 79 characters of the assigned name unless the program wrote it
+  if (view.size() == (n > 79 ? 79 : n) && std::strncmp(view.c_str(), f.name_, view.size()) == 0)
+    return f.name_;
+  return view;
+}
+
+long long record_size(const FileRec &f) {
+  if (f.kind_ == FileRec::Kind::Untyped && f.tp_.file.RecSize != 0)
+    return f.tp_.file.RecSize;
+  return f.recsize_ > 0 ? f.recsize_ : 1;
+}
+
 void close_stream(FileRec &f) {
   if (f.fp_) {
     std::fclose(f.fp_);
@@ -140,25 +174,33 @@ void open(IOArg &a, const char *mode, FileRec::Mode m) {
   FileRec &f = a.f;
   if (in_out_res() != 0)
     return;
-  if (f.mode_ != FileRec::Mode::Closed && f.std_ == FileRec::Std::None)
-    close_stream(f); // TP closes a file that is reopened
+  if (!f.assigned()) {
+    fail(FileNotAssigned); // TP: Reset/Rewrite/Append of a file never assigned
+    return;
+  }
+  close_stream(f); // TP closes a file that is reopened
   f.last_cr_ = false;
-  if (f.name_[0] == '\0') {
+  const std::string name = file_name(f);
+  if (f.kind_ != FileRec::Kind::Text && f.recsize_ <= 0xFFFF)
+    f.tp_.file.RecSize = static_cast<word>(record_size(f));
+  if (name.empty()) {
     // An empty name is the standard input or output.
     f.std_ = m == FileRec::Mode::Input ? FileRec::Std::In : FileRec::Std::Out;
-    f.mode_ = m;
+    f.tp_.file.Handle = f.std_ == FileRec::Std::In ? 0 : 1;
+    f.set_mode(m);
     return;
   }
   f.std_ = FileRec::Std::None;
-  std::FILE *fp = std::fopen(host_path(f.name_).c_str(), mode);
+  std::FILE *fp = std::fopen(host_path(name.c_str()).c_str(), mode);
   if (!fp) {
-    f.mode_ = FileRec::Mode::Closed;
+    f.set_mode(FileRec::Mode::Closed);
     fail(errno_code());
     return;
   }
   f.fp_ = fp;
   f.last_op_ = 0;
-  f.mode_ = m;
+  f.tp_.file.Handle = static_cast<word>(fileno(fp));
+  f.set_mode(m);
 }
 
 /// A typed file's Read/Write move whole components; the emitter converts each argument to

@@ -14,6 +14,7 @@ namespace pas::detail {
 inline constexpr int FileNotFound = 2;
 inline constexpr int PathNotFound = 3;
 inline constexpr int AccessDenied = 5;
+inline constexpr int FileNotAssigned = 102;
 inline constexpr int DiskReadError = 100;
 inline constexpr int DiskWriteError = 101;
 inline constexpr int FileNotOpen = 103;
@@ -43,6 +44,17 @@ void write_raw(IOArg &f, const char *p, std::size_t n);
 int errno_code();
 /// The host path for a Pascal file name (see fileio.cpp).
 std::string host_path(const char *name);
+/// The name a file's operations use: the assigned one, or the Name field of TP's view when
+/// the program has written another name there through FileRec/TextRec.
+std::string file_name(const FileRec &f);
+/// TP's view of the file's Name field (TextRec's or FileRec's), and setting it from a name
+/// (at most 79 characters and a #0, as TP's Assign stores it).
+Array<Char, 0, 79> &view_name(FileRec &f);
+const Array<Char, 0, 79> &view_name(const FileRec &f);
+void set_view_name(FileRec &f, const char *name);
+/// The record size of a typed or untyped file: a typed file's component size, an untyped
+/// file's RecSize field (which Reset/Rewrite set and a program may change).
+long long record_size(const FileRec &f);
 void close_stream(FileRec &f);
 /// Opens f (assigned, closed or reopened) with a C mode string.
 void open(IOArg &a, const char *mode, FileRec::Mode m);

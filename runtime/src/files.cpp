@@ -14,17 +14,35 @@ namespace pas {
 using detail::fail;
 
 void Assign(FileRec &f, StrArg name) {
+  detail::close_stream(f); // TP forbids Assign on an open file; here it does not leak it
   int n = name.size() > 255 ? 255 : name.size();
   for (int i = 0; i < n; ++i)
     f.name_[i] = static_cast<char>(name[i]);
   f.name_[n] = '\0';
   f.std_ = FileRec::Std::None;
-  f.mode_ = FileRec::Mode::Closed;
-  f.fp_ = nullptr;
   f.last_cr_ = false;
+  // TP's view as Assign leaves it: closed, the name, a text file's own 128-byte buffer
+  f.tp_ = FileRec::View{};
+  f.set_mode(FileRec::Mode::Closed);
+  if (f.kind_ == FileRec::Kind::Text) {
+    f.tp_.text.BufSize = 128;
+    f.tp_.text.BufPtr = &f.tp_.text.Buffer;
+  }
+  detail::set_view_name(f, f.name_);
 }
 
-void Reset(IOArg f) {
+namespace {
+// Reset/Rewrite: an untyped file gets its record size (the one given, else TP's 128).
+void set_record_size(IOArg &f, long long recsize) {
+  if (f.f.kind_ != FileRec::Kind::Untyped || detail::in_out_res() != 0 || !f.f.assigned())
+    return;
+  f.f.recsize_ = recsize > 0 ? recsize : 1;
+  f.f.tp_.file.RecSize = static_cast<word>(f.f.recsize_);
+}
+} // namespace
+
+void Reset(IOArg f, long long recsize) {
+  set_record_size(f, recsize);
   if (f.f.kind_ == FileRec::Kind::Text)
     detail::open(f, "rb", FileRec::Mode::Input);
   else if (detail::system_state().file_mode == 0)
@@ -34,7 +52,8 @@ void Reset(IOArg f) {
   detail::end_io(f);
 }
 
-void Rewrite(IOArg f) {
+void Rewrite(IOArg f, long long recsize) {
+  set_record_size(f, recsize);
   if (f.f.kind_ == FileRec::Kind::Text)
     detail::open(f, "wb", FileRec::Mode::Output);
   else
@@ -42,21 +61,14 @@ void Rewrite(IOArg f) {
   detail::end_io(f);
 }
 
-void Reset(IOArg f, long long recsize) {
-  f.f.recsize_ = recsize > 0 ? recsize : 1;
-  Reset(f);
-}
-
-void Rewrite(IOArg f, long long recsize) {
-  f.f.recsize_ = recsize > 0 ? recsize : 1;
-  Rewrite(f);
-}
+void Reset(IOArg f) { Reset(f, 128); }
+void Rewrite(IOArg f) { Rewrite(f, 128); }
 
 void Append(IOArg f) {
   // TP appends to an existing file only: a missing one is error 2, not a new file.
   std::error_code ec;
-  if (detail::in_out_res() == 0 && f.f.name_[0] != '\0' &&
-      !std::filesystem::exists(detail::host_path(f.f.name_), ec))
+  if (detail::in_out_res() == 0 && f.f.assigned() && !detail::file_name(f.f).empty() &&
+      !std::filesystem::exists(detail::host_path(detail::file_name(f.f).c_str()), ec))
     fail(detail::FileNotFound);
   detail::open(f, "ab", FileRec::Mode::Output);
   detail::end_io(f);
@@ -64,13 +76,13 @@ void Append(IOArg f) {
 
 void Close(IOArg f) {
   if (detail::in_out_res() == 0) {
-    if (f.f.mode_ == FileRec::Mode::Closed) {
+    if (f.f.mode() == FileRec::Mode::Closed) {
       fail(detail::FileNotOpen);
     } else {
       if (f.f.std_ != FileRec::Std::None)
         std::fflush(detail::stream(f.f));
       detail::close_stream(f.f);
-      f.f.mode_ = FileRec::Mode::Closed;
+      f.f.set_mode(FileRec::Mode::Closed);
     }
   }
   detail::end_io(f);
@@ -84,9 +96,11 @@ void Flush(IOArg f) {
 
 void Erase(IOArg f) {
   if (detail::in_out_res() == 0) {
-    if (f.f.mode_ != FileRec::Mode::Closed)
+    if (!f.f.assigned())
+      fail(detail::FileNotAssigned);
+    else if (f.f.mode() != FileRec::Mode::Closed)
       fail(detail::AccessDenied);
-    else if (std::remove(detail::host_path(f.f.name_).c_str()) != 0)
+    else if (std::remove(detail::host_path(detail::file_name(f.f).c_str()).c_str()) != 0)
       fail(detail::errno_code());
   }
   detail::end_io(f);
@@ -97,9 +111,11 @@ void Rename(IOArg f, StrArg newname) {
     std::string to;
     for (int i = 0; i < newname.size(); ++i)
       to.push_back(static_cast<char>(newname[i]));
-    if (f.f.mode_ != FileRec::Mode::Closed)
+    if (!f.f.assigned())
+      fail(detail::FileNotAssigned);
+    else if (f.f.mode() != FileRec::Mode::Closed)
       fail(detail::AccessDenied);
-    else if (std::rename(detail::host_path(f.f.name_).c_str(), to.c_str()) != 0)
+    else if (std::rename(detail::host_path(detail::file_name(f.f).c_str()).c_str(), to.c_str()) != 0)
       fail(detail::errno_code());
     else
       Assign(f.f, newname);
@@ -110,10 +126,10 @@ void Rename(IOArg f, StrArg newname) {
 bool Eof(IOArg f) {
   bool r = true;
   if (detail::in_out_res() == 0) {
-    if (f.f.mode_ == FileRec::Mode::Closed) {
+    if (f.f.mode() == FileRec::Mode::Closed) {
       fail(detail::FileNotOpen);
     } else if (f.f.kind_ == FileRec::Kind::Text) {
-      r = f.f.mode_ != FileRec::Mode::Input || detail::peek(f.f) == EOF;
+      r = f.f.mode() != FileRec::Mode::Input || detail::peek(f.f) == EOF;
     } else {
       r = FilePos(NoIOCheck(f.f)) >= FileSize(NoIOCheck(f.f));
     }
@@ -166,7 +182,7 @@ namespace {
 bool begin_record_io(IOArg &f) {
   if (detail::in_out_res() != 0)
     return false;
-  if (f.f.mode_ == FileRec::Mode::Closed) {
+  if (f.f.mode() == FileRec::Mode::Closed) {
     fail(detail::FileNotOpen);
     return false;
   }
@@ -181,7 +197,7 @@ bool begin_record_io(IOArg &f) {
 void Seek(IOArg f, long long n) {
   if (begin_record_io(f)) {
     f.f.last_op_ = 0;
-    if (std::fseek(f.f.fp_, static_cast<long>(n * f.f.recsize_), SEEK_SET) != 0)
+    if (std::fseek(f.f.fp_, static_cast<long>(n * detail::record_size(f.f)), SEEK_SET) != 0)
       fail(detail::DiskReadError);
   }
   detail::end_io(f);
@@ -190,7 +206,7 @@ void Seek(IOArg f, long long n) {
 longint FilePos(IOArg f) {
   long long pos = 0;
   if (begin_record_io(f))
-    pos = std::ftell(f.f.fp_) / f.f.recsize_;
+    pos = std::ftell(f.f.fp_) / detail::record_size(f.f);
   detail::end_io(f);
   return static_cast<longint>(pos);
 }
@@ -200,7 +216,7 @@ longint FileSize(IOArg f) {
   if (begin_record_io(f)) {
     long here = std::ftell(f.f.fp_);
     std::fseek(f.f.fp_, 0, SEEK_END);
-    size = std::ftell(f.f.fp_) / f.f.recsize_;
+    size = std::ftell(f.f.fp_) / detail::record_size(f.f);
     std::fseek(f.f.fp_, here, SEEK_SET);
   }
   detail::end_io(f);
@@ -211,7 +227,7 @@ void Truncate(IOArg f) {
   if (begin_record_io(f)) {
     std::fflush(f.f.fp_);
     std::error_code ec;
-    std::filesystem::resize_file(detail::host_path(f.f.name_),
+    std::filesystem::resize_file(detail::host_path(detail::file_name(f.f).c_str()),
                                  static_cast<std::uintmax_t>(std::ftell(f.f.fp_)), ec);
     if (ec)
       fail(detail::DiskWriteError);
@@ -222,7 +238,7 @@ void Truncate(IOArg f) {
 void BlockRead(IOArg f, void *buf, long long count, long long *result) {
   long long got = 0;
   if (begin_record_io(f) && count > 0) {
-    std::size_t rec = static_cast<std::size_t>(f.f.recsize_);
+    std::size_t rec = static_cast<std::size_t>(detail::record_size(f.f));
     detail::switch_direction(f.f, 1);
     got = static_cast<long long>(std::fread(buf, rec, static_cast<std::size_t>(count), f.f.fp_));
     if (got < count && !result)
@@ -236,7 +252,7 @@ void BlockRead(IOArg f, void *buf, long long count, long long *result) {
 void BlockWrite(IOArg f, const void *buf, long long count, long long *result) {
   long long put = 0;
   if (begin_record_io(f) && count > 0) {
-    std::size_t rec = static_cast<std::size_t>(f.f.recsize_);
+    std::size_t rec = static_cast<std::size_t>(detail::record_size(f.f));
     detail::switch_direction(f.f, 2);
     put = static_cast<long long>(std::fwrite(buf, rec, static_cast<std::size_t>(count), f.f.fp_));
     if (put < count && !result)

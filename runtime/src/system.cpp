@@ -22,6 +22,11 @@ void Init(int argc, char **argv) {
   auto &st = detail::system_state();
   st.argc = argc;
   st.argv = argv;
+  // TextRec's view of the standard files: TP's 128-byte buffer of their own
+  for (Text *t : {&Input, &Output}) {
+    t->tp_.text.BufSize = 128;
+    t->tp_.text.BufPtr = &t->tp_.text.Buffer;
+  }
 }
 
 namespace {

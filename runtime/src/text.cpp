@@ -57,16 +57,16 @@ bool begin_io(IOArg &a, bool out) {
   if (in_out_res() != 0)
     return false;
   FileRec &f = a.f;
-  if (f.mode_ == FileRec::Mode::Closed) {
+  if (f.mode() == FileRec::Mode::Closed) {
     fail(FileNotOpen);
     return false;
   }
   if (f.kind_ == FileRec::Kind::Text) {
-    if (out && f.mode_ != FileRec::Mode::Output) {
+    if (out && f.mode() != FileRec::Mode::Output) {
       fail(NotOpenForOutput);
       return false;
     }
-    if (!out && f.mode_ != FileRec::Mode::Input) {
+    if (!out && f.mode() != FileRec::Mode::Input) {
       fail(NotOpenForInput);
       return false;
     }
@@ -116,7 +116,7 @@ void put_eol(IOArg &f) { write_raw(f, "\n", 1); }
 
 void put_bytes(IOArg &a, const void *p, std::size_t n) {
   FileRec &f = a.f;
-  if (f.mode_ == FileRec::Mode::Input) {
+  if (f.mode() == FileRec::Mode::Input) {
     fail(NotOpenForOutput);
     return;
   }
@@ -127,7 +127,7 @@ void put_bytes(IOArg &a, const void *p, std::size_t n) {
 }
 
 void bad_text_argument(IOArg &f) {
-  fail(f.f.mode_ == FileRec::Mode::Input ? NotOpenForOutput : NotOpenForInput);
+  fail(f.f.mode() == FileRec::Mode::Input ? NotOpenForOutput : NotOpenForInput);
 }
 
 Char get_char(IOArg &f) {
@@ -189,7 +189,7 @@ void get_eol(IOArg &f) {
 
 void get_bytes(IOArg &a, void *p, std::size_t n) {
   FileRec &f = a.f;
-  if (f.mode_ == FileRec::Mode::Output) {
+  if (f.mode() == FileRec::Mode::Output) {
     fail(NotOpenForInput);
     return;
   }

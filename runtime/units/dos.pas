@@ -2,7 +2,9 @@
   library (runtime/include/roopl/units/dos.hpp, runtime/src/dos.cpp, namespace dos), so roopc
   reads this file for the declarations and includes that header instead of translating it.
   Intr, MsDos, GetIntVec, SetIntVec, Keep and the Registers record are not provided (real-mode
-  DOS calls have no meaning here). }
+  DOS calls have no meaning here). DosError holds the DOS error code of the last routine that
+  sets it, as DOS gave it: 2 file not found, 3 path not found, 5 access denied, 6 invalid
+  handle, 18 no more files. }
 unit Dos;
 
 interface
@@ -31,6 +33,36 @@ type
     Time: Longint;
     Size: Longint;
     Name: string[12];
+  end;
+
+  { ---- FileRec and TextRec: what FileRec(F) and TextRec(T) show of a file variable. The
+    runtime keeps the fields true (runtime/include/roopl/rt/text.hpp, pas::FileRecView and
+    pas::TextRecView, which these declarations mirror field for field). }
+  FileRec = record
+    Handle: Word;
+    Mode: Word;
+    RecSize: Word;
+    Private: array[1..26] of Byte;
+    UserData: array[1..16] of Byte;
+    Name: array[0..79] of Char;
+  end;
+
+  TextBuf = array[0..127] of Char;
+  TextRec = record
+    Handle: Word;
+    Mode: Word;
+    BufSize: Word;
+    Private: Word;
+    BufPos: Word;
+    BufEnd: Word;
+    BufPtr: ^TextBuf;
+    OpenFunc: Pointer;
+    InOutFunc: Pointer;
+    FlushFunc: Pointer;
+    CloseFunc: Pointer;
+    UserData: array[1..16] of Byte;
+    Name: array[0..79] of Char;
+    Buffer: TextBuf;
   end;
 
 var
@@ -62,6 +94,13 @@ function GetEnv(EnvVar: string): string; external 'dos::GetEnv';
 procedure SwapVectors; external 'dos::SwapVectors';
 procedure Exec(Path: PathStr; ComLine: ComStr); external 'dos::Exec';
 function DosExitCode: Word; external 'dos::DosExitCode';
+
+{ ---- a file's attributes and date (F: any file variable, assigned; the time needs it open).
+  DosError: 2 file not found, 3 path not found, 5 access denied, 6 invalid handle. }
+procedure GetFAttr(var F; var Attr: Word); external 'dos::GetFAttr';
+procedure SetFAttr(var F; Attr: Word); external 'dos::SetFAttr';
+procedure GetFTime(var F; var Time: Longint); external 'dos::GetFTime';
+procedure SetFTime(var F; Time: Longint); external 'dos::SetFTime';
 
 implementation
 

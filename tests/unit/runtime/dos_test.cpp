@@ -104,14 +104,67 @@ TEST_F(DosFiles, AttributesAndFileTime) {
   if (geteuid() != 0) { // root may write anything
     EXPECT_NE(attr & dos::ReadOnly, 0);
   }
-  dos::SetFAttr(f, dos::Archive);
+  dos::SetFAttr(f, dos::Archive | dos::Hidden); // Hidden is remembered for the run
+  dos::GetFAttr(f, attr);
+  EXPECT_EQ(attr & (dos::Hidden | dos::Archive | dos::ReadOnly), dos::Hidden | dos::Archive);
+  dos::SetFAttr(f, 0);
+  dos::GetFAttr(f, attr);
+  EXPECT_EQ(attr & (dos::Hidden | dos::Archive), 0);
   dos::DateTime t{1994, 3, 4, 10, 20, 30};
   pas::longint p = 0;
   dos::PackTime(t, p);
+  dos::SetFTime(f, p); // DOS asks for an open file: invalid handle
+  EXPECT_EQ(dos::DosError, 6);
+  pas::Reset(f);
   dos::SetFTime(f, p);
+  EXPECT_EQ(dos::DosError, 0);
   pas::longint q = 0;
   dos::GetFTime(f, q);
   EXPECT_EQ(q, p);
+  pas::Close(f);
+}
+
+TEST_F(DosFiles, AttributeErrorsAreDosCodes) {
+  pas::Text f;
+  pas::word attr = 0;
+  pas::Assign(f, pstr(dir + "/NOSUCH.TXT"));
+  dos::GetFAttr(f, attr);
+  EXPECT_EQ(dos::DosError, 2); // file not found
+  pas::Assign(f, pstr(dir + "/NODIR/X.TXT"));
+  dos::GetFAttr(f, attr);
+  EXPECT_EQ(dos::DosError, 3); // path not found
+  pas::Assign(f, pstr(dir + "/README"));
+  dos::SetFAttr(f, dos::Directory);
+  EXPECT_EQ(dos::DosError, 5); // access denied
+  dos::SearchRec s{};
+  dos::FindFirst(pstr(dir + "/*.XYZ"), dos::AnyFile, s);
+  EXPECT_EQ(dos::DosError, 18); // no more files: DOS's answer when nothing matches
+  dos::FindFirst(pstr(dir + "/NODIR/*.*"), dos::AnyFile, s);
+  EXPECT_EQ(dos::DosError, 3);
+}
+
+TEST_F(DosFiles, FileRecViewFollowsTheFile) {
+  pas::UntypedFile f;
+  EXPECT_EQ(f.tp_.file.Mode, 0); // not assigned yet, as TP's zeroed globals
+  pas::Assign(f, pstr(dir + "/README"));
+  EXPECT_EQ(f.tp_.file.Mode, pas::fmClosed);
+  EXPECT_EQ(std::string(reinterpret_cast<const char *>(f.tp_.file.Name.e)), dir + "/README");
+  pas::Reset(f, 16);
+  EXPECT_EQ(f.tp_.file.Mode, pas::fmInOut);
+  EXPECT_EQ(f.tp_.file.RecSize, 16);
+  EXPECT_GT(f.tp_.file.Handle, 2);
+  pas::Close(f);
+  EXPECT_EQ(f.tp_.file.Mode, pas::fmClosed);
+  pas::Text t;
+  pas::Assign(t, pstr(dir + "/README"));
+  EXPECT_EQ(t.tp_.text.BufSize, 128);
+  EXPECT_EQ(t.tp_.text.BufPtr, &t.tp_.text.Buffer);
+  pas::Reset(t);
+  EXPECT_EQ(t.tp_.text.Mode, pas::fmInput);
+  pas::Close(t);
+  f.tp_.file.Mode = 0; // a mode a program wrote: the runtime believes it
+  pas::Reset(pas::NoIOCheck(f));
+  EXPECT_EQ(pas::IOResult(), 102); // file not assigned
 }
 
 TEST_F(DosFiles, FSplitFExpandFSearch) {

@@ -21,29 +21,103 @@
 
 namespace pas {
 
-/// What every file variable holds (TP's FileRec/TextRec, reduced to what C++ needs).
+/// TP's file modes, the Mode field of FileRec and TextRec (the Dos unit's fmClosed..fmInOut).
+inline constexpr word fmClosed = 0xD7B0, fmInput = 0xD7B1, fmOutput = 0xD7B2, fmInOut = 0xD7B3;
+
+/// TP's FileRec (Dos unit): what a typed or untyped file variable shows a program that
+/// typecasts it, `FileRec(F).Mode`, `.RecSize`, `.Name`. The runtime keeps the fields true:
+/// Mode is the file's state (the runtime reads it back, so a program may set it too), Handle
+/// the host descriptor (0 and 1 for the standard files), RecSize the record size (an untyped
+/// file's is read back by BlockRead/Seek), Name the assigned name (a name rewritten here is
+/// the one the next Reset/Rewrite/Erase/Rename uses).
+struct FileRecView {
+  word Handle;
+  word Mode;
+  word RecSize;
+  Array<byte, 1, 26> Private;
+  Array<byte, 1, 16> UserData;
+  Array<Char, 0, 79> Name;
+};
+/// TP's TextBuf and TextRec (Dos unit): how a text file looks to `TextRec(T)`. BufSize and
+/// BufPtr are TP's defaults (128, the record's own Buffer) or what SetTextBuf gave; the data
+/// goes through the host's stdio buffers, so BufPos/BufEnd stay 0 and the Func pointers nil
+/// (text file device drivers are not supported).
+using TextBuf = Array<Char, 0, 127>;
+struct TextRecView {
+  word Handle;
+  word Mode;
+  word BufSize;
+  word Private;
+  word BufPos;
+  word BufEnd;
+  TextBuf *BufPtr;
+  void *OpenFunc;
+  void *InOutFunc;
+  void *FlushFunc;
+  void *CloseFunc;
+  Array<byte, 1, 16> UserData;
+  Array<Char, 0, 79> Name;
+  TextBuf Buffer;
+};
+
+/// What every file variable holds: TP's FileRec/TextRec view first (so that the typecasts
+/// FileRec(F) and TextRec(T) see it at the variable's address), then what C++ needs.
 class FileRec {
 public:
   enum class Kind : std::uint8_t { Text, Typed, Untyped };
   enum class Mode : std::uint8_t { Closed, Input, Output, InOut };
   enum class Std : std::uint8_t { None, In, Out };
 
+  union View {
+    FileRecView file; // typed and untyped files
+    TextRecView text; // text files (Handle and Mode are common to both)
+  };
+
   constexpr explicit FileRec(Kind k, long long recsize = 1, Std s = Std::None)
-      : kind_(k), std_(s), mode_(s == Std::None ? Mode::Closed
-                                                : (s == Std::In ? Mode::Input : Mode::Output)),
-        recsize_(recsize) {}
+      : tp_(initial_view(k, s, recsize)), kind_(k), std_(s), recsize_(recsize) {}
   FileRec(const FileRec &) = delete;
   FileRec &operator=(const FileRec &) = delete;
 
+  /// The file's state, read from TP's Mode field: anything but fmInput..fmInOut is closed.
+  constexpr Mode mode() const {
+    switch (tp_.file.Mode) {
+    case fmInput:
+      return Mode::Input;
+    case fmOutput:
+      return Mode::Output;
+    case fmInOut:
+      return Mode::InOut;
+    default:
+      return Mode::Closed;
+    }
+  }
+  constexpr void set_mode(Mode m) { tp_.file.Mode = static_cast<word>(fmClosed + static_cast<word>(m)); }
+  /// Assign has been called: Mode is one of fmClosed..fmInOut (TP's run-time error 102 else).
+  constexpr bool assigned() const { return tp_.file.Mode >= fmClosed && tp_.file.Mode <= fmInOut; }
+
+  View tp_;    // must stay the first member (see above)
   Kind kind_;
   Std std_;
-  Mode mode_;
   bool last_cr_ = false;   // the previous character read was a CR (see text.cpp)
   std::uint8_t last_op_ = 0; // typed files: 1 after a read, 2 after a write (stdio needs a
                              // seek between the two)
-  long long recsize_;
+  long long recsize_;      // a typed file's component size (an untyped file's is RecSize)
   std::FILE *fp_ = nullptr;
   char name_[256] = {}; // the Assign'ed name (TP kept 79 characters; host paths are longer)
+
+private:
+  // Zero, as TP's global file variables are before Assign (Mode 0: not assigned), except for
+  // Input and Output, which are open from the start (their text view is completed by Init).
+  static constexpr View initial_view(Kind k, Std s, long long recsize) {
+    View v{};
+    if (s != Std::None) {
+      v.file.Handle = s == Std::In ? 0 : 1;
+      v.file.Mode = s == Std::In ? fmInput : fmOutput;
+    }
+    if (k != Kind::Text)
+      v.file.RecSize = static_cast<word>(recsize);
+    return v;
+  }
 };
 
 struct Text : FileRec {
@@ -279,8 +353,12 @@ void BlockWrite(IOArg f, const B &buf, long long count) {
   BlockWrite(f, static_cast<const void *>(address_of(buf)), count, nullptr);
 }
 
-/// SetTextBuf(f, buf[, size]): TP's text buffer; stdio buffers here, so it changes nothing.
-template <class B> void SetTextBuf(FileRec &, B &, long long = 0) {}
+/// SetTextBuf(f, buf[, size]): TP's text buffer. The data goes through stdio's buffers here,
+/// so only TextRec's view changes (BufPtr, BufSize), as a program reading them expects.
+template <class B> void SetTextBuf(FileRec &f, B &buf, long long size = sizeof(B)) {
+  f.tp_.text.BufPtr = static_cast<TextBuf *>(address_of(buf));
+  f.tp_.text.BufSize = static_cast<word>(size);
+}
 
 /// IOResult: the code of the last I/O error under {$I-}, 0 if none; reading it clears it.
 integer IOResult();

@@ -19,8 +19,8 @@ namespace dos {
 inline constexpr pas::byte ReadOnly = 0x01, Hidden = 0x02, SysFile = 0x04, VolumeID = 0x08,
                            Directory = 0x10, Archive = 0x20, AnyFile = 0x3F;
 // FileRec modes (TP's fmClosed..fmInOut).
-inline constexpr pas::word fmClosed = 0xD7B0, fmInput = 0xD7B1, fmOutput = 0xD7B2,
-                           fmInOut = 0xD7B3;
+inline constexpr pas::word fmClosed = pas::fmClosed, fmInput = pas::fmInput,
+                           fmOutput = pas::fmOutput, fmInOut = pas::fmInOut;
 
 using ComStr = pas::String<127>;
 using PathStr = pas::String<79>;
@@ -40,8 +40,14 @@ struct SearchRec {
   pas::String<12> Name;
 };
 
+/// FileRec(F) and TextRec(T): the runtime's view of every file variable (rt/text.hpp).
+using FileRec = pas::FileRecView;
+using TextBuf = pas::TextBuf;
+using TextRec = pas::TextRecView;
+
 /// TP's DosError: 0, or the DOS error code of the last Dos routine (2 file not found,
-/// 3 path not found, 18 no more files).
+/// 3 path not found, 5 access denied, 6 invalid handle, 8 not enough memory, 18 no more
+/// files).
 extern pas::integer DosError;
 
 void GetDate(pas::word &year, pas::word &month, pas::word &day, pas::word &day_of_week);
@@ -51,10 +57,14 @@ void SetTime(pas::word hour, pas::word minute, pas::word second, pas::word sec10
 
 void PackTime(const DateTime &t, pas::longint &packed);
 void UnpackTime(pas::longint packed, DateTime &t);
-void GetFTime(pas::FileRec &f, pas::longint &time);
-void SetFTime(pas::FileRec &f, pas::longint time);
-void GetFAttr(pas::FileRec &f, pas::word &attr);
-void SetFAttr(pas::FileRec &f, pas::word attr);
+/// GetFAttr(var F; var Attr), ...: F is any file variable (an untyped parameter, as in TP).
+/// The attributes are the host's (see above) with what SetFAttr gave during the run: ReadOnly
+/// is the host's write permission, Hidden/SysFile/Archive set or cleared by SetFAttr are
+/// remembered by the runtime for the program's lifetime. The time needs the file open.
+void GetFTime(pas::Untyped F, pas::longint &Time);
+void SetFTime(pas::Untyped F, pas::longint Time);
+void GetFAttr(pas::Untyped F, pas::word &Attr);
+void SetFAttr(pas::Untyped F, pas::word Attr);
 
 void FindFirst(pas::StrArg path, pas::word attr, SearchRec &s);
 void FindNext(SearchRec &s);

@@ -5,6 +5,7 @@ add_library(roopc_emit STATIC
   emit_decl.cpp
   emit_expr.cpp
   emit_object.cpp
+  emit_pchar.cpp
   emit_stmt.cpp
 )
 target_include_directories(roopc_emit PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

@@ -476,12 +476,9 @@ std::string Emitter::initializer(const ast::Expr &init, const Type *type) {
     return s + "}";
   }
   const ExprInfo &i = p_.info(init);
-  if (i.conversion == Conversion::StringToCharArray)
-    return "pas::FromChars<" + cppType(type) + ">(" +
-           CppStringLiteral(i.value->kind == ConstValue::Kind::String
-                                ? i.value->str
-                                : std::string(1, static_cast<char>(i.value->ord))) +
-           ")";
+  if (i.conversion == Conversion::StringToCharArray || i.conversion == Conversion::StringToPChar ||
+      i.conversion == Conversion::CharArrayToPChar)
+    return converted(init, type, expr(init).text); // emit_pchar.cpp
   if (i.value && i.value->kind != ConstValue::Kind::Set && i.value->kind != ConstValue::Kind::Nil)
     return constant(*i.value, type && type->kind == TypeKind::Real && i.value->kind ==
                                                  ConstValue::Kind::Ordinal

@@ -258,7 +258,9 @@ CppExpr Emitter::exprCore(const ast::Expr &e, bool loose) {
   case ast::NodeKind::IndexExpr: {
     const auto &ix = ast::Cast<ast::IndexExpr>(e);
     std::string s = sub(*ix.base, kPostfix);
-    const bool checked = rangeChecksAt(e.loc);
+    // P[i] of a PChar is plain pointer indexing: TP checks no range there
+    const Type *bt = p_.info(*ix.base).type;
+    const bool checked = rangeChecksAt(e.loc) && !(bt && bt->kind == TypeKind::Pointer);
     for (const ast::ExprPtr &i : ix.indices)
       s += checked ? ".at(" + expr(*i).text + ")" : "[" + expr(*i).text + "]";
     return {s};
@@ -360,6 +362,12 @@ std::string Emitter::typedPointer(const Type *to, const ast::Expr &e, const std:
 }
 
 std::string Emitter::argument(const ast::Expr &e, const Param *p) {
+  if (p && p->mode != Param::Mode::Var && p_.info(e).conversion != Conversion::None &&
+      p_.info(e).conversion != Conversion::Incompatible) {
+    const std::string text = expr(e).text;
+    if (std::string c = converted(e, p->type, text); c != text)
+      return c; // PChar := 'text' / Buf, a padded char array (emit_pchar.cpp)
+  }
   if (p && p->mode != Param::Mode::Var && p->type && p->type->kind == TypeKind::Pointer)
     return typedPointer(p->type, e, expr(e).text);
   if (p && p->mode != Param::Mode::Var && IsIntegerLike(p->type) &&
@@ -456,7 +464,11 @@ CppExpr Emitter::call(const ast::Expr &callee, const std::vector<ast::ExprPtr> *
 
 CppExpr Emitter::builtinCall(const BuiltinInfo &b, const std::vector<ast::ExprPtr> *args) {
   const std::size_t n = args ? args->size() : 0;
-  auto arg = [&](std::size_t i) { return expr(*(*args)[i]).text; };
+  // {$X+}: a PChar or zero-based char array standing for a string (Val, Assign, Rename)
+  auto arg = [&](std::size_t i) {
+    const ast::Expr &a = *(*args)[i];
+    return converted(a, nullptr, expr(a).text);
+  };
   switch (b.shape) {
   case BuiltinShape::WriteArgs:
   case BuiltinShape::ReadArgs: {
@@ -475,6 +487,8 @@ CppExpr Emitter::builtinCall(const BuiltinInfo &b, const std::vector<ast::ExprPt
     // them from `real` by the C++ type, so they are passed as pas::extended
     auto value = [&](const ast::Expr &v) {
       const Type *vt = p_.info(v).type;
+      if (p_.info(v).conversion == Conversion::PCharToString)
+        return converted(v, nullptr, expr(v).text); // up to the #0 (emit_pchar.cpp)
       if (b.shape == BuiltinShape::WriteArgs && IsCharArray(vt))
         return "pas::string(" + expr(v).text + ")";
       if (b.shape == BuiltinShape::WriteArgs && vt && IsReal(vt) &&
@@ -656,6 +670,8 @@ CppExpr Emitter::binary(const ast::BinaryExpr &e, bool loose) {
   case ast::BinaryOp::Add:
   case ast::BinaryOp::Sub:
   case ast::BinaryOp::Mul: {
+    if (CppExpr pc; pcharBinary(e, pc)) // {$X+}: P + I, P - Q (emit_pchar.cpp)
+      return pc;
     const char *op = e.op == ast::BinaryOp::Add ? "+" : e.op == ast::BinaryOp::Sub ? "-" : "*";
     const int prec = e.op == ast::BinaryOp::Mul ? kMultiplicative : kAdditive;
     if (t && t->kind == TypeKind::Set)

@@ -259,9 +259,7 @@ void Emitter::assign(const ast::AssignStmt &s) {
   const Type *tt = ti.type;
   const bool loose = IsIntegerLike(tt) && IntBits(IntKindOf(tt)) <= 16;
   std::string value = loose ? exprLoose(*s.value).text : expr(*s.value).text;
-  const ExprInfo &si = p_.info(*s.value);
-  if (si.conversion == Conversion::StringToCharArray)
-    value = initializer(*s.value, tt);
+  value = converted(*s.value, tt, value); // char arrays, {$X+}'s PChars (emit_pchar.cpp)
   // an untyped pointer (pointer, @x under {$T-}) stored in a typed one
   value = typedPointer(tt, *s.value, value);
   // {$R+}: a value that may lie outside the target's range is checked (run-time error 201)

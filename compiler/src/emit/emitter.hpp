@@ -118,6 +118,11 @@ private:
   bool switchAt(SourceLoc loc, const char *letter) const; // {$X+} in force at loc
   bool isStringObject(const ast::Expr &e) const; // C++ type is a pas::String
 
+  // ---- emit_pchar.cpp: {$X+}'s null-terminated strings (issue 14)
+  // `text` (the C++ of e) with the PChar or char-array conversion sema recorded on e applied.
+  std::string converted(const ast::Expr &e, const sema::Type *to, const std::string &text);
+  bool pcharBinary(const ast::BinaryExpr &e, CppExpr &out); // P + I, P - Q
+
   // ---- emit_object.cpp
   std::string methodHead(const sema::Routine &r, const std::string &qualifier);
   void emitObjectType(const ast::ObjectType &node, const sema::Type *t);

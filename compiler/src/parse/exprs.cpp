@@ -207,7 +207,7 @@ ast::ExprPtr Parser::ParseStringPieces() {
 
 // factor = designator | unsigned-constant | "nil" | set-constructor | "(" expression ")"
 //        | "not" factor | "@" factor | ( "+" | "-" ) factor | "inherited" ident
-//        | "string" "(" expression ")"
+//        | "string" "(" expression ")" | "file" "(" expression ")"
 ast::ExprPtr Parser::ParseFactor() {
   DepthGuard guard(*this);
   if (!guard.ok())
@@ -267,6 +267,10 @@ ast::ExprPtr Parser::ParseFactor() {
   case TokenKind::KwInherited:
   case TokenKind::KwString:
     return ParseDesignator();
+  case TokenKind::KwFile:
+    if (Kind(1) == TokenKind::LParen)
+      return ParseDesignator(); // file(F): a typecast to the untyped file type
+    break;
   default:
     break;
   }
@@ -274,7 +278,7 @@ ast::ExprPtr Parser::ParseFactor() {
   return Error_Expr(loc);
 }
 
-// designator = ( ident | "inherited" ident | "string" ) { selector }
+// designator = ( ident | "inherited" ident | "string" | "file" ) { selector }
 ast::ExprPtr Parser::ParseDesignator() {
   SourceLoc loc = Loc();
   ast::ExprPtr base;
@@ -283,8 +287,8 @@ ast::ExprPtr Parser::ParseDesignator() {
     auto e = Make<ast::InheritedExpr>(loc);
     e->method = ParseIdent();
     base = std::move(e);
-  } else if (At(TokenKind::KwString)) {
-    // string(x): a typecast to string
+  } else if (At(TokenKind::KwString) || (At(TokenKind::KwFile) && Kind(1) == TokenKind::LParen)) {
+    // string(x), file(F): typecasts to string and to the untyped file type
     auto e = Make<ast::NameExpr>(loc);
     e->name = IdentFrom(Consume());
     base = std::move(e);

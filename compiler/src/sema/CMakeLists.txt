@@ -5,7 +5,9 @@ add_library(roopc_sema STATIC
   check.cpp
   check_call.cpp
   check_expr.cpp
+  check_filerec.cpp
   check_object.cpp
+  check_pchar.cpp
   check_stmt.cpp
   check_system.cpp
   check_types.cpp

@@ -3,6 +3,7 @@
 #include "sema/check.hpp"
 
 #include "sema/checker.hpp"
+#include "sema/pchar.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -92,6 +93,7 @@ void Checker::declarePredefined() {
   type("text", types_.text());
   type("pointer", types_.untypedPointer());
   type("TVarRec", varRecType());
+  declarePredefinedIssue14(); // PChar, and `file` for file(F) typecasts (check_pchar.cpp)
   auto constant = [&](const char *name, ConstValue v) {
     Symbol *s = symbols_.newSymbol(Symbol::Kind::Constant, name);
     s->type = v.type;
@@ -341,7 +343,8 @@ void Checker::checkTypedConstInit(const ast::Expr &init, const Type *type) {
   }
   // A string typed constant may be initialised by a char; arrays of char by a string.
   checkExpr(init);
-  if (type->kind == TypeKind::Pointer && IsGlobalAddress(init)) {
+  if (type->kind == TypeKind::Pointer &&
+      (IsGlobalAddress(init) || (IsCharPointer(type) && isGlobalCharArray(init)))) {
     checkAssignable(init, type); // an address constant: P: PWord = @Target
     return;
   }

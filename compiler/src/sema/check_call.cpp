@@ -294,6 +294,8 @@ const Type *Checker::checkBuiltinCall(const ast::Expr &callee, const BuiltinInfo
       }
     }
   }
+  if (args)
+    pcharBuiltinArgs(b, *args, argTypes); // {$X+}: null-terminated strings (check_pchar.cpp)
   BuiltinCheck c = CheckBuiltinCall(b, argTypes, types_);
   if (!c.message.empty()) {
     SourceLoc loc = callee.loc;

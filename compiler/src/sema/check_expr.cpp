@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "sema/checker.hpp"
+#include "sema/pchar.hpp"
 
 namespace roopc::sema {
 
@@ -92,6 +93,8 @@ bool Checker::checkAssignable(const ast::Expr &e, const Type *to, std::string_vi
     return false;
   }
   Conversion c = AssignConversion(to, from);
+  if (c == Conversion::Incompatible)
+    c = pcharConversion(e, to, from); // {$X+}: PChar := 'text', PChar := Buf (check_pchar.cpp)
   // array[lo..hi] of char := 'exactly hi-lo+1 characters'
   if (c == Conversion::Incompatible && to->kind == TypeKind::Array && IsCharLike(to->base) &&
       info.value && (info.value->kind == ConstValue::Kind::String || IsCharLike(from))) {
@@ -437,6 +440,8 @@ const Type *Checker::checkBinary(const ast::BinaryExpr &e, ExprInfo &info) {
     diags_.Report(e.op_loc, DiagId::bad_operands, ast::Spelling(e.op), quote(lt), quote(rt));
     return types_.error();
   }
+  if (const Type *r = checkPCharBinary(e, lt, rt)) // P + I, P - Q, P < Q (check_pchar.cpp)
+    return r;
   if (lt->kind == TypeKind::Pointer || lt->kind == TypeKind::Nil ||
       rt->kind == TypeKind::Pointer || rt->kind == TypeKind::Nil) {
     if ((e.op == ast::BinaryOp::Eq || e.op == ast::BinaryOp::Ne) && Comparable(lt, rt))
@@ -575,12 +580,15 @@ const Type *Checker::checkField(const ast::FieldExpr &e, ExprInfo &info) {
 const Type *Checker::checkIndex(const ast::IndexExpr &e, ExprInfo &info) {
   const Type *cur = checkExpr(*e.base);
   // the TVarRecs of an array of const are the caller's, read only (pas::ConstArgs)
-  const bool assignable = infoOf(*e.base).assignable && !(cur && cur->arrayOfConst);
+  bool assignable = infoOf(*e.base).assignable && !(cur && cur->arrayOfConst);
   for (const ast::ExprPtr &ix : e.indices) {
     const Type *it = checkExpr(*ix);
     if (IsError(cur) || IsError(it))
       cur = types_.error();
-    else if (cur->kind == TypeKind::Array) {
+    else if (IsCharPointer(cur) && extendedSyntax(ix->loc)) {
+      cur = checkPCharIndex(*ix, it); // P[I] (check_pchar.cpp)
+      assignable = true;
+    } else if (cur->kind == TypeKind::Array) {
       if (!IsOrdinal(it) || !Comparable(cur->index, it)) {
         diags_.Report(ix->loc, DiagId::type_mismatch, quote(cur->index), quote(it));
         cur = types_.error();

@@ -324,6 +324,9 @@ const Type *Checker::checkSystemBuiltin(const ast::Expr &callee, const BuiltinIn
 // parameters). The result of a variable typecast is itself a variable.
 const Type *Checker::checkOtherTypecast(const ast::Expr &callee, const Type *target,
                                         const ast::Expr &arg, ExprInfo &info) {
+  bool fileCast = false; // FileRec(F), TextRec(T), file(F): check_filerec.cpp
+  if (const Type *r = checkFileTypecast(callee, target, arg, info, fileCast); fileCast)
+    return r;
   const Type *from = infoOf(arg).type;
   const bool ptrT = target->kind == TypeKind::Pointer || target->kind == TypeKind::Procedural;
   const bool ptrF = from->kind == TypeKind::Pointer || from->kind == TypeKind::Procedural ||

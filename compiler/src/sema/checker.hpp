@@ -174,6 +174,24 @@ private:
   // A parameterless function's procedural value used as a value: called (TP's rule).
   void callIfParameterless(const ast::Expr &e);
 
+  // ---- check_pchar.cpp: PChar and {$X+}'s null-terminated strings (issue 14)
+  void declarePredefinedIssue14();
+  bool extendedSyntax(SourceLoc loc) const; // {$X+} (TP's default) at loc
+  Conversion pcharConversion(const ast::Expr &e, const Type *to, const Type *from);
+  bool isGlobalCharArray(const ast::Expr &e);
+  const Type *checkPCharBinary(const ast::BinaryExpr &e, const Type *lt, const Type *rt);
+  const Type *checkPCharIndex(const ast::Expr &ix, const Type *indexType);
+  void pcharBuiltinArgs(const BuiltinInfo &b, const std::vector<ast::ExprPtr> &args,
+                        std::vector<const Type *> &types);
+  const Type *pchar_ = nullptr;
+
+  // ---- check_filerec.cpp: FileRec(F), TextRec(T), file(F) (issue 14)
+  const Type *checkFileTypecast(const ast::Expr &callee, const Type *target, const ast::Expr &arg,
+                                ExprInfo &info, bool &handled);
+  const Type *fileViewType(bool text); // TP's FileRec / TextRec, as sema lays them out
+  const Type *fileRecView_ = nullptr;
+  const Type *textRecView_ = nullptr;
+
   // ---- helpers
   ExprInfo &infoOf(const ast::Node &n);
   void notSupported(SourceLoc loc, const std::string &what);

@@ -32,7 +32,12 @@ enum class Conversion {
   CharToString,
   StringToString, // between string lengths (truncating)
   NilToPointer,
-  StringToCharArray, // a string constant of exactly the array's length (checked by sema)
+  StringToCharArray, // a string constant of exactly the array's length (checked by sema);
+                     // under {$X+} a shorter one for a zero-based array (the rest #0)
+  // {$X+}'s null-terminated strings (sema/check_pchar.cpp):
+  StringToPChar,     // a string or char constant as a PChar: a null-terminated copy
+  CharArrayToPChar,  // a zero-based character array as a PChar: its first element's address
+  PCharToString,     // a PChar or zero-based array as a string argument (Write, Val, Assign)
   Incompatible,
 };
 Conversion AssignConversion(const Type *to, const Type *from);

@@ -10,6 +10,7 @@
 #include "rt/memory.hpp"
 #include "rt/objects.hpp"
 #include "rt/ordinal.hpp"
+#include "rt/pchar.hpp"
 #include "rt/set.hpp"
 #include "rt/string.hpp"
 #include "rt/strings.hpp"

@@ -196,6 +196,9 @@ template <class T> struct IsString : std::false_type {};
 template <int N> struct IsString<String<N>> : std::true_type {};
 template <class T> struct IsCharArray : std::false_type {};
 template <long long Lo, long long Hi> struct IsCharArray<Array<Char, Lo, Hi>> : std::true_type {};
+/// A zero-based character array: Read/Readln fill it as a null-terminated string ({$X+}).
+template <class T> struct IsZeroCharArray : std::false_type {};
+template <long long Hi> struct IsZeroCharArray<Array<Char, 0, Hi>> : std::true_type {};
 
 /// Whether Write/Read on a text file take a T (else it is a typed-file component).
 template <class D>
@@ -205,7 +208,8 @@ inline constexpr bool TextWritable =
     (std::is_array_v<D> && std::is_same_v<std::remove_extent_t<D>, char>);
 template <class D>
 inline constexpr bool TextReadable =
-    (std::is_arithmetic_v<D> && !std::is_same_v<D, bool>) || IsString<D>::value;
+    (std::is_arithmetic_v<D> && !std::is_same_v<D, bool>) || IsString<D>::value ||
+    IsZeroCharArray<D>::value;
 
 template <class T> void put(IOArg &f, const T &x, long long width, long long decimals) {
   using D = std::remove_cvref_t<T>;
@@ -262,6 +266,8 @@ template <class T> void get_arg(IOArg &f, T &x) {
     x = static_cast<D>(get_real(f));
   else if constexpr (IsString<D>::value)
     x.s[0] = static_cast<Char>(get_str(f, x.s + 1, D::capacity()));
+  else if constexpr (IsZeroCharArray<D>::value)
+    x.e[get_str(f, x.e, static_cast<int>(D::count - 1))] = 0; // at most High(x) characters, #0
   else
     static_assert(TextReadable<D>, "TP cannot Read a variable of this type from a text file");
 }

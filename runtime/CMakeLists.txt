@@ -12,6 +12,7 @@ add_library(roopl_rt STATIC
   src/strconv.cpp
   src/system.cpp
   src/text.cpp
+  src/units/strings.cpp
 )
 add_library(roopl::runtime ALIAS roopl_rt)
 target_include_directories(roopl_rt PUBLIC

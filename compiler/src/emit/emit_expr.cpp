@@ -747,6 +747,8 @@ CppExpr Emitter::binary(const ast::BinaryExpr &e, bool loose) {
   case ast::BinaryOp::Ge: {
     if (info.value && IsStringLike(lt) && IsStringLike(rt))
       return constant(*info.value, t);
+    if (CppExpr pc; pcharBinary(e, pc)) // a PChar compared with a char array (emit_pchar.cpp)
+      return pc;
     const char *op = e.op == ast::BinaryOp::Eq   ? "=="
                      : e.op == ast::BinaryOp::Ne ? "!="
                      : e.op == ast::BinaryOp::Lt ? "<"

@@ -42,20 +42,38 @@ std::string Emitter::converted(const ast::Expr &e, const Type *to, const std::st
 }
 
 // P + I, I + P, P - I (pointer arithmetic in C++ too) and P - Q (a Word in TP).
+// (An array operand, marked CharArrayToPChar by sema, is its first element's address.)
 bool Emitter::pcharBinary(const ast::BinaryExpr &e, CppExpr &out) {
-  const Type *lt = p_.info(*e.lhs).type;
-  const Type *rt = p_.info(*e.rhs).type;
-  const bool lp = IsCharPointer(lt), rp = IsCharPointer(rt);
+  auto isArray = [&](const ast::Expr &x) {
+    return p_.info(x).conversion == Conversion::CharArrayToPChar;
+  };
+  const bool lp = IsCharPointer(p_.info(*e.lhs).type) || isArray(*e.lhs);
+  const bool rp = IsCharPointer(p_.info(*e.rhs).type) || isArray(*e.rhs);
   if (!lp && !rp)
     return false;
+  auto operand = [&](const ast::Expr &x, int prec) {
+    return isArray(x) ? "pas::PCharOf(" + expr(x).text + ")" : sub(x, prec);
+  };
   if (e.op == ast::BinaryOp::Sub && lp && rp) {
-    out = {"pas::PCharDiff(" + expr(*e.lhs).text + ", " + expr(*e.rhs).text + ")"};
+    out = {"pas::PCharDiff(" + operand(*e.lhs, kComma) + ", " + operand(*e.rhs, kComma) + ")"};
     return true;
   }
-  if (e.op != ast::BinaryOp::Add && e.op != ast::BinaryOp::Sub)
-    return false;
-  const char *op = e.op == ast::BinaryOp::Add ? " + " : " - ";
-  out = {sub(*e.lhs, kAdditive) + op + sub(*e.rhs, kAdditive + 1), kAdditive};
+  if (e.op == ast::BinaryOp::Add || e.op == ast::BinaryOp::Sub) {
+    const char *op = e.op == ast::BinaryOp::Add ? " + " : " - ";
+    out = {operand(*e.lhs, kAdditive) + op + operand(*e.rhs, kAdditive + 1), kAdditive};
+    return true;
+  }
+  if (!isArray(*e.lhs) && !isArray(*e.rhs))
+    return false; // pointer comparisons are plain C++ ones
+  const char *op = e.op == ast::BinaryOp::Eq   ? " == "
+                   : e.op == ast::BinaryOp::Ne ? " != "
+                   : e.op == ast::BinaryOp::Lt ? " < "
+                   : e.op == ast::BinaryOp::Gt ? " > "
+                   : e.op == ast::BinaryOp::Le ? " <= "
+                                               : " >= ";
+  const bool eq = e.op == ast::BinaryOp::Eq || e.op == ast::BinaryOp::Ne;
+  const int prec = eq ? kEquality : kRelational;
+  out = {operand(*e.lhs, prec) + op + operand(*e.rhs, prec + 1), prec};
   return true;
 }
 

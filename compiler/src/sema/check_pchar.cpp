@@ -89,33 +89,69 @@ bool Checker::isGlobalCharArray(const ast::Expr &e) {
 }
 
 // P + I, I + P, P - I, P - Q and P < Q (...) on character pointers; null when `e` is none of
-// these (the caller reports what does not fit).
+// these (the caller reports what does not fit). A zero-based character array variable stands
+// for the pointer to its first element there too (`StrEnd(Buf) - Buf`).
 const Type *Checker::checkPCharBinary(const ast::BinaryExpr &e, const Type *lt,
                                       const Type *rt) {
-  const bool lp = IsCharPointer(lt), rp = IsCharPointer(rt);
-  if ((!lp && !rp) || !extendedSyntax(e.op_loc))
+  if (!extendedSyntax(e.op_loc))
     return nullptr;
+  auto pointerLike = [&](const ast::Expr &x, const Type *t) {
+    if (IsCharPointer(t))
+      return true;
+    const ExprInfo &i = infoOf(x);
+    return IsZeroBasedCharArray(t) &&
+           (i.assignable || i.ref == RefKind::Variable || i.ref == RefKind::Parameter);
+  };
+  const bool lp = pointerLike(*e.lhs, lt), rp = pointerLike(*e.rhs, rt);
+  if (!lp && !rp)
+    return nullptr;
+  // the pointer an array operand stands for, and the type of `array + I`
+  auto asPointer = [&](const ast::Expr &x, const Type *t) {
+    if (IsCharPointer(t))
+      return t;
+    infoOf(x).conversion = Conversion::CharArrayToPChar;
+    return pchar_;
+  };
+  const Type *r = nullptr;
   switch (e.op) {
   case ast::BinaryOp::Add:
     if (lp && IsIntegerLike(rt))
-      return lt;
-    if (rp && IsIntegerLike(lt))
-      return rt;
-    return nullptr;
+      r = asPointer(*e.lhs, lt);
+    else if (rp && IsIntegerLike(lt))
+      r = asPointer(*e.rhs, rt);
+    break;
   case ast::BinaryOp::Sub:
-    if (lp && IsIntegerLike(rt))
-      return lt;
-    if (lp && rp)
-      return types_.integer(IntKind::Word);
-    return nullptr;
+    if (lp && IsIntegerLike(rt)) {
+      r = asPointer(*e.lhs, lt);
+    } else if (lp && rp) {
+      asPointer(*e.lhs, lt);
+      asPointer(*e.rhs, rt);
+      r = types_.integer(IntKind::Word);
+    }
+    break;
+  case ast::BinaryOp::Eq:
+  case ast::BinaryOp::Ne:
+    // a pointer compared with an array: the array's address (pointers alone go on as usual)
+    if (lp && rp && (IsCharPointer(lt) != IsCharPointer(rt))) {
+      asPointer(*e.lhs, lt);
+      asPointer(*e.rhs, rt);
+      r = types_.boolean();
+    }
+    break;
   case ast::BinaryOp::Lt:
   case ast::BinaryOp::Gt:
   case ast::BinaryOp::Le:
   case ast::BinaryOp::Ge:
-    return lp && rp ? types_.boolean() : nullptr;
+    if (lp && rp && (IsCharPointer(lt) || IsCharPointer(rt))) {
+      asPointer(*e.lhs, lt);
+      asPointer(*e.rhs, rt);
+      r = types_.boolean();
+    }
+    break;
   default:
-    return nullptr;
+    break;
   }
+  return r;
 }
 
 // P[I]: the character I places after where P points (a variable, whatever P is).

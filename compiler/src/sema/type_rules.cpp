@@ -77,6 +77,9 @@ bool SameType(const Type *a, const Type *b) {
     return true;
   if (a->kind != b->kind)
     return false;
+  // a type the runtime declares (PChar, TVarRec) is one type in every module
+  if (!a->cppName.empty() && a->cppName == b->cppName)
+    return true;
   switch (a->kind) {
   case TypeKind::Integer:
     return a->intKind == b->intKind;
@@ -133,8 +136,10 @@ Conversion AssignConversion(const Type *to, const Type *from) {
   if (to->kind == TypeKind::Pointer) {
     if (from->kind == TypeKind::Nil)
       return Conversion::NilToPointer;
+    // (the same base type: identical, or a predefined one such as char seen from two modules)
     if (from->kind == TypeKind::Pointer &&
-        (to->base == nullptr || from->base == nullptr || to->base == from->base))
+        (to->base == nullptr || from->base == nullptr || to->base == from->base ||
+         (!to->base->declared && !from->base->declared && SameType(to->base, from->base))))
       return Conversion::None;
     // a pointer to a descendant object type is assignable to a pointer to its ancestor
     if (from->kind == TypeKind::Pointer && to->base && from->base &&

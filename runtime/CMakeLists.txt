@@ -13,6 +13,7 @@ add_library(roopl_rt STATIC
   src/system.cpp
   src/text.cpp
   src/units/strings.cpp
+  src/units/windos.cpp
 )
 add_library(roopl::runtime ALIAS roopl_rt)
 target_include_directories(roopl_rt PUBLIC

@@ -328,8 +328,11 @@ void FindFirst(pas::StrArg path, pas::word attr, SearchRec &s) {
       continue;
     if ((name == "." || name == "..") && dir == fs::path("/"))
       continue;
+    // (a directory's size is 0 in DOS's directory entries)
     found.push_back({name, a, dos_time(st.st_mtime),
-                     static_cast<pas::longint>(st.st_size > 0x7FFFFFFF ? 0x7FFFFFFF : st.st_size)});
+                     S_ISDIR(st.st_mode) ? 0
+                                         : static_cast<pas::longint>(
+                                               st.st_size > 0x7FFFFFFF ? 0x7FFFFFFF : st.st_size)});
   }
   if (found.empty()) {
     DosError = 18;

@@ -94,7 +94,8 @@ pas::byte attributes(const std::string &path, const struct stat &st) {
     a |= Directory;
   else
     a |= Archive;
-  if (access(path.c_str(), W_OK) != 0)
+  // read-only: nobody may write it (the permission bits, not access(): root may write anything)
+  if ((st.st_mode & (S_IWUSR | S_IWGRP | S_IWOTH)) == 0)
     a |= ReadOnly;
   std::string base = fs::path(path).filename().string();
   if (!base.empty() && base[0] == '.' && base != "." && base != "..")

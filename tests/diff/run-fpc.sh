@@ -16,6 +16,9 @@ exe=$work/${name%.pas}
 # the roopl unit's algebra in plain Pascal).
 standins=()
 [[ -d $(dirname "$src")/fpc ]] && standins=(-Fu"$(cd "$(dirname "$src")/fpc" && pwd)")
+# a multi-file test (FOLDER/NAME/main.pas) uses its folder's stand-ins too
+[[ $(basename "$src") == main.pas && -d $(dirname "$src")/../fpc ]] &&
+  standins+=(-Fu"$(cd "$(dirname "$src")/../fpc" && pwd)")
 # Any folder's program may use the roopl unit: the stand-in of roopl/ comes last.
 standins+=(-Fu"$(cd "$here/../programs/roopl/fpc" && pwd)")
 if ! (cd "$work/src" && timeout 300 "$fpc" -Mtp -CF64 -FU"$work/src" ${standins[@]+"${standins[@]}"} \

@@ -31,6 +31,7 @@ bool IsZeroBasedCharArray(const Type *t) {
          OrdLow(t->index) == 0;
 }
 
+// PChar, the `file` of file(F) typecasts and System as a qualifier (issue 14).
 void Checker::declarePredefinedIssue14() {
   Type *p = types_.make(TypeKind::Pointer);
   p->base = types_.charType();
@@ -46,6 +47,11 @@ void Checker::declarePredefinedIssue14() {
   Symbol *fs = symbols_.newSymbol(Symbol::Kind::TypeName, "file");
   fs->type = f;
   symbols_.declare(scope_, fs);
+  // `System.Close(F)`: the System unit's names, qualified (where a method or a local hides
+  // them, as in TP programs with objects that have a Close method)
+  Symbol *sys = symbols_.newSymbol(Symbol::Kind::Module, "System");
+  sys->unitScope = scope_;
+  symbols_.declare(scope_, sys);
 }
 
 bool Checker::extendedSyntax(SourceLoc loc) const { return switchOn(loc, "X", true); }

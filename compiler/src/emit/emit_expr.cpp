@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "emit/emitter.hpp"
+#include "sema/pchar.hpp"
 
 namespace roopc::emit {
 
@@ -594,6 +595,7 @@ CppExpr Emitter::constArray(const ast::SetExpr &e) {
                       : IsCharLike(t)                                          ? "pas::VChr("
                       : IsReal(t)                                              ? "pas::VReal("
                       : t && t->kind == TypeKind::String                       ? "pas::VStr("
+                      : IsCharPointer(t)                                       ? "pas::VPChr("
                       : t && (t->kind == TypeKind::Pointer || t->kind == TypeKind::Nil) ? "pas::VPtr("
                                                                                : "pas::VInt(";
     s += (i ? ", " : "") + std::string(tag) + expr(x).text + ")";

@@ -86,6 +86,14 @@ inline ConstItem VPtr(const void *v) {
   return c;
 }
 
+/// A PChar: TP tags character pointers vtPChar.
+inline ConstItem VPChr(const Char *v) {
+  ConstItem c;
+  c.type = vtPChar;
+  c.ptr = const_cast<Char *>(v);
+  return c;
+}
+
 /// The TVarRec array of one call: `Show(pas::ConstArgs{pas::VInt(i), pas::VStr(s)})`.
 /// Not copyable: its records point into its own items.
 template <std::size_t N> class ConstArgs {
@@ -112,6 +120,9 @@ public:
         break;
       case vtPointer:
         r.VPointer = c.ptr;
+        break;
+      case vtPChar:
+        r.VPChar = static_cast<PChar>(c.ptr);
         break;
       default:
         r.VInteger = c.integer_;

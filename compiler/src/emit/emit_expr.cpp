@@ -363,12 +363,11 @@ std::string Emitter::typedPointer(const Type *to, const ast::Expr &e, const std:
 }
 
 std::string Emitter::argument(const ast::Expr &e, const Param *p) {
-  if (p && p->mode != Param::Mode::Var && p_.info(e).conversion != Conversion::None &&
-      p_.info(e).conversion != Conversion::Incompatible) {
-    const std::string text = expr(e).text;
-    if (std::string c = converted(e, p->type, text); c != text)
-      return c; // PChar := 'text' / Buf, a padded char array (emit_pchar.cpp)
-  }
+  const Conversion conv = p_.info(e).conversion;
+  if (p && p->mode != Param::Mode::Var &&
+      (conv == Conversion::StringToPChar || conv == Conversion::CharArrayToPChar ||
+       conv == Conversion::StringToCharArray))
+    return converted(e, p->type, expr(e).text); // 'text' or Buf as a PChar (emit_pchar.cpp)
   if (p && p->mode != Param::Mode::Var && p->type && p->type->kind == TypeKind::Pointer)
     return typedPointer(p->type, e, expr(e).text);
   if (p && p->mode != Param::Mode::Var && IsIntegerLike(p->type) &&

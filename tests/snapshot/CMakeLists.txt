@@ -46,4 +46,6 @@ set_tests_properties(snapshot.driver PROPERTIES LABELS snapshot TIMEOUT 600)
 add_test(NAME snapshot.no_crash
   COMMAND ${ROOPL_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/nocrash.sh $<TARGET_FILE:roopc>
           ${runtime_include} ${PROJECT_SOURCE_DIR}/tests ${CMAKE_CURRENT_BINARY_DIR}/no_crash)
-set_tests_properties(snapshot.no_crash PROPERTIES LABELS snapshot TIMEOUT 1200)
+# (it translates and compiles every Pascal file of the suite, about 370 now: on a machine
+# loaded by several builds that took 21 minutes, hence the hour)
+set_tests_properties(snapshot.no_crash PROPERTIES LABELS snapshot TIMEOUT 3600)

@@ -326,6 +326,11 @@ void Emitter::declareAnonymous(const Type *t, const std::string &hint) {
   case TypeKind::Subrange:
     declareAnonymous(t->base, hint);
     return;
+  case TypeKind::Set:
+  case TypeKind::File:
+    // `set of (A, B)`, `file of (X, Y)`: the enumeration's constants must exist in C++
+    declareAnonymous(t->base, hint + "_element");
+    return;
   case TypeKind::Record:
     for (const Field &f : t->fields)
       declareAnonymous(f.type, hint + "_" + f.name);

@@ -96,7 +96,8 @@ bool SameType(const Type *a, const Type *b) {
   case TypeKind::Array:
     return a->openArray && b->openArray && SameType(a->base, b->base);
   case TypeKind::File:
-    return a->base && b->base && SameType(a->base, b->base);
+    // two untyped files, or typed files of the same component type
+    return a->base ? b->base && SameType(a->base, b->base) : !b->base;
   default:
     return false;
   }

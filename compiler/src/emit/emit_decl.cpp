@@ -341,6 +341,11 @@ void Emitter::declareAnonymous(const Type *t, const std::string &hint) {
   case TypeKind::Subrange:
     declareAnonymous(t->base, hint);
     return;
+  case TypeKind::Set:
+  case TypeKind::File:
+    // `set of (A, B)`, `file of (X, Y)`: the enumeration's constants must exist in C++
+    declareAnonymous(t->base, hint + "_element");
+    return;
   case TypeKind::Record:
     for (const Field &f : t->fields)
       declareAnonymous(f.type, hint + "_" + f.name);
@@ -491,12 +496,9 @@ std::string Emitter::initializer(const ast::Expr &init, const Type *type) {
     return s + "}";
   }
   const ExprInfo &i = p_.info(init);
-  if (i.conversion == Conversion::StringToCharArray)
-    return "pas::FromChars<" + cppType(type) + ">(" +
-           CppStringLiteral(i.value->kind == ConstValue::Kind::String
-                                ? i.value->str
-                                : std::string(1, static_cast<char>(i.value->ord))) +
-           ")";
+  if (i.conversion == Conversion::StringToCharArray || i.conversion == Conversion::StringToPChar ||
+      i.conversion == Conversion::CharArrayToPChar)
+    return converted(init, type, expr(init).text); // emit_pchar.cpp
   if (i.value && i.value->kind != ConstValue::Kind::Set && i.value->kind != ConstValue::Kind::Nil)
     return constant(*i.value, type && type->kind == TypeKind::Real && i.value->kind ==
                                                  ConstValue::Kind::Ordinal

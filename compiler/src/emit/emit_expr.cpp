@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "emit/emitter.hpp"
+#include "sema/pchar.hpp"
 
 namespace roopc::emit {
 
@@ -263,7 +264,9 @@ CppExpr Emitter::exprCore(const ast::Expr &e, bool loose) {
   case ast::NodeKind::IndexExpr: {
     const auto &ix = ast::Cast<ast::IndexExpr>(e);
     std::string s = sub(*ix.base, kPostfix);
-    const bool checked = rangeChecksAt(e.loc);
+    // P[i] of a PChar is plain pointer indexing: TP checks no range there
+    const Type *bt = p_.info(*ix.base).type;
+    const bool checked = rangeChecksAt(e.loc) && !(bt && bt->kind == TypeKind::Pointer);
     for (const ast::ExprPtr &i : ix.indices)
       s += checked ? ".at(" + expr(*i).text + ")" : "[" + expr(*i).text + "]";
     return {s};
@@ -379,6 +382,11 @@ std::string Emitter::argument(const ast::Expr &e, const Param *p) {
     return "pas::VarString<" + std::to_string(p->type->maxLen) + ">(" + expr(e).text + ")";
   if (p && p->mode == Param::Mode::Var)
     return lvalue(e);
+  const Conversion conv = p_.info(e).conversion;
+  if (p && p->mode != Param::Mode::Var &&
+      (conv == Conversion::StringToPChar || conv == Conversion::CharArrayToPChar ||
+       conv == Conversion::StringToCharArray))
+    return converted(e, p->type, expr(e).text); // 'text' or Buf as a PChar (emit_pchar.cpp)
   if (p && p->mode != Param::Mode::Var && p->type && p->type->kind == TypeKind::Pointer)
     return typedPointer(p->type, e, expr(e).text);
   if (p && p->mode != Param::Mode::Var && IsIntegerLike(p->type) &&
@@ -478,7 +486,11 @@ CppExpr Emitter::call(const ast::Expr &callee, const std::vector<ast::ExprPtr> *
 
 CppExpr Emitter::builtinCall(const BuiltinInfo &b, const std::vector<ast::ExprPtr> *args) {
   const std::size_t n = args ? args->size() : 0;
-  auto arg = [&](std::size_t i) { return expr(*(*args)[i]).text; };
+  // {$X+}: a PChar or zero-based char array standing for a string (Val, Assign, Rename)
+  auto arg = [&](std::size_t i) {
+    const ast::Expr &a = *(*args)[i];
+    return converted(a, nullptr, expr(a).text);
+  };
   switch (b.shape) {
   case BuiltinShape::WriteArgs:
   case BuiltinShape::ReadArgs: {
@@ -497,6 +509,8 @@ CppExpr Emitter::builtinCall(const BuiltinInfo &b, const std::vector<ast::ExprPt
     // them from `real` by the C++ type, so they are passed as pas::extended
     auto value = [&](const ast::Expr &v) {
       const Type *vt = p_.info(v).type;
+      if (p_.info(v).conversion == Conversion::PCharToString)
+        return converted(v, nullptr, expr(v).text); // up to the #0 (emit_pchar.cpp)
       if (b.shape == BuiltinShape::WriteArgs && IsCharArray(vt))
         return "pas::string(" + expr(v).text + ")";
       if (b.shape == BuiltinShape::WriteArgs && vt && IsReal(vt) &&
@@ -606,6 +620,7 @@ CppExpr Emitter::constArray(const ast::SetExpr &e) {
                       : IsCharLike(t)                                          ? "pas::VChr("
                       : IsReal(t)                                              ? "pas::VReal("
                       : t && t->kind == TypeKind::String                       ? "pas::VStr("
+                      : IsCharPointer(t)                                       ? "pas::VPChr("
                       : t && (t->kind == TypeKind::Pointer || t->kind == TypeKind::Nil) ? "pas::VPtr("
                                                                                : "pas::VInt(";
     s += (i ? ", " : "") + std::string(tag) + expr(x).text + ")";
@@ -685,6 +700,8 @@ CppExpr Emitter::binary(const ast::BinaryExpr &e, bool loose) {
   case ast::BinaryOp::Add:
   case ast::BinaryOp::Sub:
   case ast::BinaryOp::Mul: {
+    if (CppExpr pc; pcharBinary(e, pc)) // {$X+}: P + I, P - Q (emit_pchar.cpp)
+      return pc;
     const char *op = e.op == ast::BinaryOp::Add ? "+" : e.op == ast::BinaryOp::Sub ? "-" : "*";
     const int prec = e.op == ast::BinaryOp::Mul ? kMultiplicative : kAdditive;
     if (t && t->kind == TypeKind::Set)
@@ -760,6 +777,8 @@ CppExpr Emitter::binary(const ast::BinaryExpr &e, bool loose) {
   case ast::BinaryOp::Ge: {
     if (info.value && IsStringLike(lt) && IsStringLike(rt))
       return constant(*info.value, t);
+    if (CppExpr pc; pcharBinary(e, pc)) // a PChar compared with a char array (emit_pchar.cpp)
+      return pc;
     const char *op = e.op == ast::BinaryOp::Eq   ? "=="
                      : e.op == ast::BinaryOp::Ne ? "!="
                      : e.op == ast::BinaryOp::Lt ? "<"

@@ -12,6 +12,7 @@
 #include "rt/ordinal.hpp"
 #include "rt/packed.hpp"
 #include "rt/real48.hpp"
+#include "rt/pchar.hpp"
 #include "rt/set.hpp"
 #include "rt/string.hpp"
 #include "rt/strings.hpp"

@@ -106,6 +106,23 @@ void Str(T x, long long width, long long decimals, Array<Char, 0, Hi> &a) {
   detail::store_z(a, s);
 }
 
+// A number held in a storage type (packed.hpp: a 6-byte real, a packed or rounded field)
+template <class S, long long Hi>
+  requires IsStorage<S>
+void Str(const S &x, Array<Char, 0, Hi> &a) {
+  Str(Value(x), a);
+}
+template <class S, long long Hi>
+  requires IsStorage<S>
+void Str(const S &x, long long width, Array<Char, 0, Hi> &a) {
+  Str(Value(x), width, a);
+}
+template <class S, long long Hi>
+  requires IsStorage<S>
+void Str(const S &x, long long width, long long decimals, Array<Char, 0, Hi> &a) {
+  Str(Value(x), width, decimals, a);
+}
+
 /// P - Q: the number of characters between them, a Word in TP.
 constexpr word PCharDiff(const Char *p, const Char *q) { return static_cast<word>(p - q); }
 

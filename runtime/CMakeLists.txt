@@ -7,6 +7,8 @@ add_library(roopl_rt STATIC
   src/dirs.cpp
   src/dos.cpp
   src/fileio.cpp
+  src/localcode.cpp
+  src/objects_rt.cpp
   src/files.cpp
   src/realfmt.cpp
   src/strconv.cpp

@@ -2,6 +2,7 @@
 # docs/codegen.md.
 add_library(roopc_emit STATIC
   cpp_writer.cpp
+  emit_code_address.cpp
   emit_decl.cpp
   emit_expr.cpp
   emit_object.cpp

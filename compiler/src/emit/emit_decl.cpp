@@ -869,17 +869,20 @@ void Emitter::emitNestedRoutine(const ast::RoutineDecl &d) {
                              (r.result ? cppType(r.result) : std::string("void"));
   if (!d.body) {
     w_.line("std::function<" + functionType(r) + "> " + name + ";");
+    emitLocalCode(r);
     return;
   }
   if (r.calledBeforeDefined) {
     if (!r.forward)
       w_.line("std::function<" + functionType(r) + "> " + name + ";");
+    emitLocalCode(r);
     w_.open(name + " = " + lambda);
   } else {
     w_.open("auto " + name + " = " + lambda);
   }
   emitRoutineBody(d, r);
   w_.close(";");
+  emitLocalCode(r);
 }
 
 void Emitter::emitRoutineBody(const ast::RoutineDecl &d, const Routine &r) {
@@ -891,6 +894,8 @@ void Emitter::emitRoutineBody(const ast::RoutineDecl &d, const Routine &r) {
     w_.line("bool " + CppName(r.name) + "_result = true; // false after Fail");
   else if (r.result)
     w_.line(cppType(r.result) + " " + CppName(r.name) + "_result{};");
+  if (ZeroingInit(r))
+    w_.line("ZeroFields_(); // TP's TObject.Init zero-fills the object's fields");
   emitDecls(d.body->decls, true);
   if (d.body->body) {
     comments(*d.body->body);

@@ -400,6 +400,8 @@ CppExpr Emitter::call(const ast::Expr &callee, const std::vector<ast::ExprPtr> *
     return newObject(callee, *args, info);
   if (info.ref == RefKind::TypeOfCall && args && !args->empty())
     return typeOf(*args);
+  if (info.ref == RefKind::VmtOffset && args && !args->empty())
+    return vmtOffset(*args);
   if (info.ref == RefKind::BuiltinCall && info.builtin) {
     callLoc_ = callee.loc;
     return builtinCall(*info.builtin, args);
@@ -590,6 +592,10 @@ CppExpr Emitter::constArray(const ast::SetExpr &e) {
 // @x and Addr(x): &x; a routine's or procedural variable's address as a pointer.
 CppExpr Emitter::addressOf(const ast::Expr &x) {
   const ExprInfo &xi = p_.info(x);
+  if (xi.ref == RefKind::ProcValue && xi.routine && xi.routine->level > 1)
+    return {localCodeName(*xi.routine) + ".address()"}; // a far local routine
+  if (xi.ref == RefKind::MethodCode)
+    return methodCode(x);
   if (xi.ref == RefKind::ProcValue && xi.routine)
     return {"reinterpret_cast<void *>(&" + routineRef(*xi.routine) + ")"};
   if (xi.type && xi.type->kind == TypeKind::Procedural)

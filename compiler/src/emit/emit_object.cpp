@@ -90,6 +90,7 @@ void Emitter::emitObjectType(const ast::ObjectType &node, const Type *t) {
     w_.line(s + (note ? std::string(" // ") + note : ""));
   }
   comments(node.end_comments);
+  emitZeroFields(t);
   if (!o.parent) {
     w_.line("// Dispose may delete a descendant through a pointer to this type");
     w_.line("virtual ~" + name + "() = default;");

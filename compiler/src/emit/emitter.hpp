@@ -131,6 +131,16 @@ private:
   std::string objectInitializer(const ast::RecordInit &init, const sema::Type *obj);
   std::string constructorArgs(const ast::Expr &second, const sema::Routine &r);
 
+  // ---- emit_code_address.cpp: the Objects unit's addresses (docs/codegen.md)
+  std::string localCodeName(const sema::Routine &r) const; // Name_far
+  void emitLocalCode(const sema::Routine &r); // pas::LocalCode Name_far{Name}; once
+  CppExpr methodCode(const ast::Expr &x);     // @T.M
+  CppExpr vmtOffset(const std::vector<ast::ExprPtr> &args); // Ofs(TypeOf(T)^)
+  std::string rootType(const sema::Type *t) const;          // the hierarchy's root class
+  void emitZeroFields(const sema::Type *t);   // TObject.Init's zero-fill, per object type
+  static bool ZeroingInit(const sema::Routine &r); // TObject.Init of the Objects unit
+  std::unordered_set<const sema::Routine *> localCodes_;
+
   // ---- types
   std::string cppType(const sema::Type *t) const;
   std::string intType(sema::IntKind k) const;

@@ -341,6 +341,10 @@ void Checker::checkTypedConstInit(const ast::Expr &init, const Type *type) {
   }
   // A string typed constant may be initialised by a char; arrays of char by a string.
   checkExpr(init);
+  if (IsCodeAddressConstant(init)) {
+    checkAssignable(init, type); // Load: @T.Load, VmtLink: Ofs(TypeOf(T)^) (TStreamRec)
+    return;
+  }
   if (type->kind == TypeKind::Pointer && IsGlobalAddress(init)) {
     checkAssignable(init, type); // an address constant: P: PWord = @Target
     return;

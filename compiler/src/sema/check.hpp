@@ -51,6 +51,9 @@ enum class RefKind : std::uint8_t {
   ProcVarCall,    // a call through a procedural value: F(3), Ops[i](1, 2), V
   VarTypecast,    // T(x) reinterpreting the variable x (or an untyped parameter) as a T
   ConstArray,     // [a, b, ...] passed for an `array of const` (type: that open array)
+  // the Objects unit's idioms (check_code_address.cpp):
+  MethodCode,     // @T.M: the code of a method or constructor as a pointer (staticOwner: T)
+  VmtOffset,      // Ofs(TypeOf(T)^) / Ofs(TypeOf(x)^): the VMT identity of a type as a word
 };
 
 struct ExprInfo {

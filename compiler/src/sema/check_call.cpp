@@ -235,6 +235,10 @@ const Type *Checker::checkBuiltinCall(const ast::Expr &callee, const BuiltinInfo
   }
   if (b.shape == BuiltinShape::HighLow)
     return checkHighLow(callee, b, args, info);
+  // Ofs(TypeOf(T)^): the VMT identity word, whatever Ofs does otherwise (check_code_address.cpp)
+  if (b.id == Builtin::Ofs && args)
+    if (const Type *t = checkVmtOffset(callee, *args, info))
+      return t;
   if (b.shape == BuiltinShape::SizeOfShape || b.shape == BuiltinShape::AddrShape ||
       b.shape == BuiltinShape::Unsupported)
     return checkSystemBuiltin(callee, b, args, info);

@@ -124,6 +124,7 @@ const Type *Checker::resolveObjectType(const ast::ObjectType &node) {
       o.hasVmt = ps->type->object->hasVmt;
     }
   }
+  markZeroInit(obj);
   for (const ast::ObjectField &f : node.fields) {
     const Type *ft = f.group.type ? resolveType(*f.group.type) : types_.error();
     for (const ast::Ident &n : f.group.names) {

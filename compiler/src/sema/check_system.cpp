@@ -213,6 +213,8 @@ bool Checker::OpenArrayAccepts(const Type *open, const Type *actual) const {
 }
 
 const Type *Checker::checkAddressOf(const ast::Expr &x, ExprInfo &info, SourceLoc loc) {
+  if (const Type *t = checkMethodAddress(x, info, loc))
+    return t; // @T.M (check_code_address.cpp)
   Symbol *s = nullptr;
   if (const auto *n = ast::As<ast::NameExpr>(&x)) {
     bool withField = false;
@@ -225,6 +227,9 @@ const Type *Checker::checkAddressOf(const ast::Expr &x, ExprInfo &info, SourceLo
     s = qualifiedSymbol(*f);
   }
   if (s && s->kind == Symbol::Kind::Routine && s->routine && !s->routine->method) {
+    info.ref = RefKind::Value;
+    if (s->routine->level > 1) // @Nested: a far local routine (check_code_address.cpp)
+      return checkLocalRoutineAddress(s, infoOf(x), loc);
     // @Proc: the routine's address (ExitProc := @Done)
     ExprInfo &xi = infoOf(x);
     xi.type = procValue(s, xi, loc);

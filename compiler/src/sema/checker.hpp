@@ -174,6 +174,19 @@ private:
   // A parameterless function's procedural value used as a value: called (TP's rule).
   void callIfParameterless(const ast::Expr &e);
 
+  // ---- check_code_address.cpp: what TP's Objects unit and its users take the address of
+  // @Nested as an untyped pointer (a far local routine, as TCollection.ForEach calls it)
+  const Type *checkLocalRoutineAddress(Symbol *s, ExprInfo &xi, SourceLoc loc);
+  // @T.M of a method or constructor (TStreamRec's Load and Store): null when `x` is not T.M
+  const Type *checkMethodAddress(const ast::Expr &x, ExprInfo &info, SourceLoc loc);
+  // Ofs(TypeOf(T)^) / Ofs(TypeOf(x)^): null when the argument does not have that shape
+  const Type *checkVmtOffset(const ast::Expr &callee, const std::vector<ast::ExprPtr> &args,
+                             ExprInfo &info);
+  // Whether a typed constant's initializer is one of these addresses (or @GlobalRoutine)
+  bool IsCodeAddressConstant(const ast::Expr &e);
+  // Marks the Objects unit's TObject (and, through the ancestor, its descendants)
+  void markZeroInit(Type *obj);
+
   // ---- helpers
   ExprInfo &infoOf(const ast::Node &n);
   void notSupported(SourceLoc loc, const std::string &what);

@@ -47,6 +47,7 @@ struct Routine {
   bool forward = false;         // declared `forward` (and not yet defined)
   bool defined = false;         // a body has been seen
   bool calledBeforeDefined = false; // nested: needs the std::function form
+  bool addressTaken = false;    // nested: `@Name` taken (a far local routine's address)
   bool resultAssigned = false;
   int level = 1;                // nesting depth of its body (its locals' level)
   // `external ['ns::Name']`: no Pascal body; the C++ definition comes from a library.

@@ -93,7 +93,11 @@ bool SameType(const Type *a, const Type *b) {
   case TypeKind::Array:
     return a->openArray && b->openArray && SameType(a->base, b->base);
   case TypeKind::File:
-    return a->base && b->base && SameType(a->base, b->base);
+    return a->base ? b->base && SameType(a->base, b->base) : !b->base; // untyped: `file`
+  case TypeKind::Pointer:
+    // `pointer` is one type, also when each unit's table has its own (typed pointer types
+    // are the same only when they are one declaration)
+    return !a->base && !b->base;
   default:
     return false;
   }

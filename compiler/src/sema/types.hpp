@@ -76,6 +76,9 @@ struct ObjectInfo {
   std::vector<Symbol *> fieldSymbols;    // per own field
   std::vector<Symbol *> methodSymbols;   // per own method
   bool hasVmt = false;                   // it or an ancestor declares a virtual method
+  // Its root is the Objects unit's TObject, whose Init zero-fills every field of the object
+  // after the VMT link, whatever its type (check_code_address.cpp, emit_code_address.cpp).
+  bool zeroInit = false;
   std::uint32_t declOffset = 0;
 };
 

@@ -6,6 +6,7 @@
 #include "rt/array.hpp"
 #include "rt/dirs.hpp"
 #include "rt/loc.hpp"
+#include "rt/localcode.hpp"
 #include "rt/math.hpp"
 #include "rt/memory.hpp"
 #include "rt/objects.hpp"

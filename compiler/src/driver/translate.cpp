@@ -185,6 +185,17 @@ private:
     unit->path = path;
     unit->builtin = builtin;
     unit->module = parse::ParseFile(sources_, *file, diags_, popts_);
+    if (unit->module && unit->module->module_kind != ast::ModuleKind::Unit && !builtin &&
+        !builtinDir_.empty()) {
+      // a program of the unit's name beside the user's (a test folder's objects.pas): TP
+      // looks for the unit (its .TPU), so the built-in unit of that name still serves
+      if (std::string b = FindUnitFile(u.name.name, {}, {builtinDir_}); !b.empty())
+        if (auto bf = sources_.AddFile(b)) {
+          unit->path = path = b;
+          unit->builtin = builtin = true;
+          unit->module = parse::ParseFile(sources_, *bf, diags_, popts_);
+        }
+    }
     if (!unit->module || unit->module->module_kind != ast::ModuleKind::Unit)
       return;
     unit->name = unit->module->name.name;

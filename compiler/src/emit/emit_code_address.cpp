@@ -84,17 +84,19 @@ void Emitter::emitZeroFields(const Type *t) {
   const ObjectInfo &o = *t->object;
   if (!o.zeroInit)
     return;
-  std::string body;
+  std::vector<std::string> lines;
   for (const Field &f : t->fields)
     if (!HoldsFileEA(f.type))
-      body += CppName(f.name) + " = decltype(" + CppName(f.name) + "){}; ";
-  if (o.parent && body.empty())
+      lines.push_back(CppName(f.name) + " = decltype(" + CppName(f.name) + "){};");
+  if (o.parent && lines.empty())
     return; // the ancestor's clears everything there is
-  if (o.parent)
-    body = cppType(o.parent) + "::ZeroFields_(); " + body;
   w_.line("// TObject.Init (unit Objects) zero-fills every field, as TP's does");
-  w_.line(std::string(o.parent ? "void ZeroFields_() override { " : "virtual void ZeroFields_() { ") +
-          body + "}");
+  w_.open(o.parent ? "void ZeroFields_() override" : "virtual void ZeroFields_()");
+  if (o.parent)
+    w_.line(cppType(o.parent) + "::ZeroFields_();");
+  for (const std::string &l : lines)
+    w_.line(l);
+  w_.close();
 }
 
 bool Emitter::ZeroingInit(const Routine &r) {

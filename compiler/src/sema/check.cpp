@@ -127,6 +127,11 @@ void Checker::declarePredefined() {
     s->builtin = &b;
     symbols_.declare(scope_, s);
   }
+  // `System.Insert(...)`: System's identifiers qualified by the unit's name, as inside a
+  // TCollection descendant, whose methods Insert and Delete hide the string routines
+  Symbol *sys = symbols_.newSymbol(Symbol::Kind::Module, "System");
+  sys->unitScope = scope_;
+  symbols_.declare(scope_, sys);
 }
 
 void Checker::checkUses(const std::vector<ast::UsedUnit> &uses) {

@@ -42,7 +42,7 @@ begin
 end;
 
 var
-  C: TCollection;
+  C, Keep: TCollection;
   P, Q: PItem;
   I: Integer;
 
@@ -60,14 +60,20 @@ begin
   Writeln('IndexOf 25: ', C.IndexOf(P), '  IndexOf nil: ', C.IndexOf(nil));
   C.AtDelete(3);
   Dispose(P, Done);
-  C.Delete(C.At(0));
+  P := C.At(0);
+  C.Delete(P);
   Dump('deleted two', C);
+  Dispose(P, Done); { Delete only takes the item out }
   Q := New(PItem, Init(77));
   P := C.At(1);
   C.AtPut(1, Q);
   Dispose(P, Done);
+  P := C.At(2);
   C.AtPut(2, nil);
+  Dispose(P, Done);
+  P := C.At(4);
   C.AtPut(4, nil);
+  Dispose(P, Done);
   Dump('with nils', C);
   C.Pack;
   Dump('packed', C);
@@ -79,10 +85,14 @@ begin
   C.AtFree(C.Count - 1);
   Dump('freed two', C);
   Writeln('disposed so far ', Disposed);
-  P := C.At(0);
+  { DeleteAll forgets the items without freeing them: here another collection has them }
+  Keep.Init(4, 4);
+  for I := 0 to C.Count - 1 do
+    Keep.Insert(C.At(I));
   C.DeleteAll;
   Dump('DeleteAll', C);
-  Dispose(P, Done);
+  Dump('kept', Keep);
+  Keep.Done;
   C.Insert(New(PItem, Init(1)));
   C.Insert(New(PItem, Init(2)));
   C.FreeAll;

@@ -44,6 +44,16 @@ begin
   Words := W;
 end;
 
+{ Put stores a copy in the stream: the collection itself is the program's to dispose of }
+procedure PutWords(var R: TResourceFile; const Key, A, B, C: String);
+var
+  W: PStringCollection;
+begin
+  W := Words(A, B, C);
+  R.Put(W, Key);
+  Dispose(W, Done);
+end;
+
 var
   Res: TResourceFile;
   Old: PStream;
@@ -53,9 +63,9 @@ begin
   RegisterObjects;
 
   Res.Init(New(PBufStream, Init('app.res', stCreate, 256)));
-  Res.Put(Words('red', 'green', 'blue'), 'COLORS');
-  Res.Put(Words('north', 'south', 'east'), 'WINDS');
-  Res.Put(Words('one', 'two', 'three'), 'NUMBERS');
+  PutWords(Res, 'COLORS', 'red', 'green', 'blue');
+  PutWords(Res, 'WINDS', 'north', 'south', 'east');
+  PutWords(Res, 'NUMBERS', 'one', 'two', 'three');
   ShowIndex(Res);
   Res.Done;
 
@@ -66,7 +76,7 @@ begin
   Writeln('SHAPES:');
   ShowWords(Res.Get('SHAPES'));
   Res.Delete('COLORS');
-  Res.Put(Words('x', 'y', 'z'), 'NUMBERS');
+  PutWords(Res, 'NUMBERS', 'x', 'y', 'z');
   ShowIndex(Res);
   Size1 := Res.Stream^.GetSize;
   Old := Res.SwitchTo(New(PBufStream, Init('packed.res', stCreate, 256)), True);

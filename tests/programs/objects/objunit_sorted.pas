@@ -114,6 +114,8 @@ var
   Key: String;
   I, At: Integer;
   Found: Boolean;
+  P: PString;
+  C: PChar;
 
 begin
   ByCount.Init(4, 4);
@@ -168,7 +170,12 @@ begin
   Names.Insert(NewStr('Wirth'));
   Names.Insert(NewStr('Kahn'));
   Names.Insert(NewStr('Hejlsberg'));
-  Names.Insert(NewStr('Kahn'));
+  { a name already there is not inserted: it stays the program's to dispose of }
+  P := NewStr('Kahn');
+  At := Names.Count;
+  Names.Insert(P);
+  if Names.Count = At then
+    DisposeStr(P);
   Names.Insert(NewStr('Anders'));
   Write('names:');
   for I := 0 to Names.Count - 1 do
@@ -182,7 +189,11 @@ begin
   Strs.Insert(MakePChar('zebra'));
   Strs.Insert(MakePChar('ant'));
   Strs.Insert(MakePChar('Zebra'));
-  Strs.Insert(MakePChar('ant'));
+  C := MakePChar('ant');
+  At := Strs.Count;
+  Strs.Insert(C);
+  if Strs.Count = At then
+    FreeMem(C, 4);
   Strs.Insert(MakePChar('bee'));
   Write('strs:');
   for I := 0 to Strs.Count - 1 do

@@ -134,8 +134,17 @@ integer DosOpen(const pas::string &Name, word Mode, word &Handle) {
   }
   const std::string path = pas::detail::host_path(CName(Name).c_str());
   const int fd = ::open(path.c_str(), flags | O_CLOEXEC, 0666);
-  if (fd < 0)
+  if (fd < 0) {
+    if (errno == ENOENT) {
+      // DOS tells a missing folder (3, path not found) from a missing file (2)
+      const std::size_t slash = path.find_last_of('/');
+      struct stat dir {};
+      if (slash != std::string::npos && slash > 0 &&
+          (::stat(path.substr(0, slash).c_str(), &dir) != 0 || !S_ISDIR(dir.st_mode)))
+        return 3;
+    }
     return DosCode();
+  }
   struct stat st {};
   if (::fstat(fd, &st) == 0 && S_ISDIR(st.st_mode)) {
     ::close(fd);

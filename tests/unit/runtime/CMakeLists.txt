@@ -4,6 +4,7 @@ add_executable(runtime_tests
   crt_test.cpp
   dos_test.cpp
   eigen_map_test.cpp
+  objects_test.cpp
   realfmt_test.cpp
   string_test.cpp
   system_test.cpp

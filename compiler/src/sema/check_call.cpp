@@ -293,7 +293,13 @@ const Type *Checker::checkBuiltinCall(const ast::Expr &callee, const BuiltinInfo
       argTypes.push_back(t);
       const ExprInfo &ai = infoOf(a);
       argValues.push_back(ai.value ? &*ai.value : nullptr);
-      if (BuiltinArgIsVar(b, static_cast<int>(i)) && !IsError(t) && !ai.assignable) {
+      // Dispose(PItem(Item)): a typecast of a pointer variable is one too (TP's variable
+      // typecast), as Turbo Vision's FreeItem overrides write it
+      const auto *cast = ast::As<ast::CallExpr>(&a);
+      const bool castVariable = b.id == Builtin::Dispose && cast && ai.ref == RefKind::Typecast &&
+                                cast->args.size() == 1 && infoOf(*cast->args[0]).assignable;
+      if (BuiltinArgIsVar(b, static_cast<int>(i)) && !IsError(t) && !ai.assignable &&
+          !castVariable) {
         diags_.Report(a.loc, DiagId::var_arg_not_variable, i + 1, b.name);
       }
     }

@@ -41,11 +41,8 @@ begin
 end;
 
 procedure TByCount.FreeItem(Item: Pointer);
-var
-  E: PEntry;
 begin
-  E := Item;
-  Dispose(E);
+  Dispose(PEntry(Item));
 end;
 
 function TByWord.Compare(Key1, Key2: Pointer): Integer;

@@ -852,9 +852,9 @@ begin
   Done := 0;
   Code := DosRead(Handle, @Buf, Count, Done);
   if Code <> 0 then
-    Error(stError, Code)
+    Error(stReadError, Code) { DOS's error code }
   else if Done < Count then
-    Error(stReadError, 0);
+    Error(stReadError, 0); { the end of the file }
   if Done < Count then
     FillChar(PByteArray(Offset(@Buf, Done))^, Count - Done, 0);
 end;
@@ -893,9 +893,9 @@ begin
   Done := 0;
   Code := DosWrite(Handle, @Buf, Count, Done);
   if Code <> 0 then
-    Error(stError, Code)
+    Error(stWriteError, Code) { DOS's error code }
   else if Done < Count then
-    Error(stWriteError, 0);
+    Error(stWriteError, 0); { the disk is full }
 end;
 
 { ---- TBufStream -------------------------------------------------------------------------
@@ -2079,8 +2079,12 @@ procedure TStrListMaker.CloseCurrent;
 begin
   if Cur.Count <> 0 then
   begin
-    Index^[IndexPos] := Cur;
-    Inc(IndexPos);
+    { an index already full loses the run (TP wrote past its end) }
+    if IndexPos < IndexSize then
+    begin
+      Index^[IndexPos] := Cur;
+      Inc(IndexPos);
+    end;
     Cur.Count := 0;
   end;
 end;
@@ -2095,6 +2099,9 @@ begin
     Cur.Key := Key;
     Cur.Offset := StrPos;
   end;
+  { what does not fit in the sizes given to Init is left out (TP wrote past the end) }
+  if Longint(StrPos) + Length(S) + 1 > StrSize then
+    Exit;
   Inc(Cur.Count);
   MoveBytes(@S, Offset(Strings, StrPos), Length(S) + 1);
   Inc(StrPos, Length(S) + 1);

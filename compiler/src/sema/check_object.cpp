@@ -567,6 +567,15 @@ const Type *Checker::checkTypeOf(const ast::Expr &callee, const std::vector<ast:
       ai.symbol = s;
       ai.type = t;
     }
+  } else if (const auto *f = ast::As<ast::FieldExpr>(&a)) {
+    // TypeOf(Objects.TCollection): a unit-qualified type name
+    if (Symbol *s = qualifiedSymbol(*f); s && s->kind == Symbol::Kind::TypeName) {
+      t = s->type;
+      ExprInfo &ai = infoOf(a);
+      ai.ref = RefKind::TypeName;
+      ai.symbol = s;
+      ai.type = t;
+    }
   }
   if (!t)
     t = checkExpr(a);

@@ -21,6 +21,9 @@ begin
   Writeln(What, ': pos ', S.GetPos, ' size ', S.GetSize, ' status ', S.Status);
 end;
 
+const
+  Handler: Pointer = @Report; { a routine's address in a typed constant }
+
 var
   S, T: TMemoryStream;
   I, N: Integer;
@@ -104,7 +107,7 @@ begin
   Writeln('copied first value ', N);
 
   { past the end: an error, zeros, and the stream stops until Reset }
-  StreamError := @Report;
+  StreamError := Handler;
   T.Seek(6);
   L := -1;
   T.Read(L, SizeOf(L));

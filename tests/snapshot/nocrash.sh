@@ -28,29 +28,44 @@ printf 'unit u; interface procedure p; implementation end.' >"$work/mal/unit_onl
 printf 'program p; uses nosuchunit; begin end.' >"$work/mal/nounit.pas"
 printf 'program p; var x: set of integer; begin end.' >"$work/mal/bigset.pas"
 printf 'program p; begin case 1 of 1..0: ; end end.' >"$work/mal/emptycase.pas"
-fails=0 count=0
-while IFS= read -r -d '' f; do
-  count=$((count + 1))
+# One file: roopc within the timeout, then g++ -fsyntax-only on what it accepted. A failure
+# leaves its message in OUT/fail (the files are checked two at a time: the suite has grown
+# to hundreds of them, and a loaded machine took longer than the test's timeout one by one).
+check_one() {
+  local f=$1 out=$2
+  local name
   name=$(basename "$f" .pas)
-  out=$work/out/$count
   mkdir -p "$out"
   (cd "$(dirname "$f")" && timeout 20 "$roopc" --out-dir "$out" "$(basename "$f")") \
     >/dev/null 2>"$out/stderr"
-  rc=$?
+  local rc=$?
   if [[ $rc -gt 2 ]]; then
-    echo "FAIL: roopc exited with $rc on $f"
-    head -c 2000 "$out/stderr"
-    fails=$((fails + 1))
-    continue
+    { echo "FAIL: roopc exited with $rc on $f"; head -c 2000 "$out/stderr"; } >"$out/fail"
+    return
   fi
   if [[ $rc -eq 0 && -f $out/$name.cpp ]]; then
     if ! timeout 120 "${CXX:-c++}" -std=c++20 -fwrapv -fsyntax-only -I"$include" -I"$out" \
         "$out/$name.cpp" >"$out/cxx.log" 2>&1; then
-      echo "FAIL: roopc accepted $f but its C++ does not compile:"
-      head -c 2000 "$out/cxx.log"
-      fails=$((fails + 1))
+      { echo "FAIL: roopc accepted $f but its C++ does not compile:"
+        head -c 2000 "$out/cxx.log"; } >"$out/fail"
     fi
   fi
-done < <(find "$tests/programs" "$tests/snapshot/cases" "$work/mal" -name '*.pas' -print0 | sort -z)
+}
+export -f check_one
+export roopc include
+count=0
+while IFS= read -r -d '' f; do
+  count=$((count + 1))
+  printf '%s\0%s\0' "$f" "$work/out/$count"
+done < <(find "$tests/programs" "$tests/snapshot/cases" "$work/mal" -name '*.pas' -print0 | sort -z) |
+  xargs -0 -n 2 -P "${NOCRASH_JOBS:-2}" bash -c 'check_one "$0" "$1"'
+count=$(find "$work/out" -mindepth 1 -maxdepth 1 -type d | wc -l)
+fails=0
+for f in "$work"/out/*/fail; do
+  [[ -f $f ]] || continue
+  cat "$f"
+  echo
+  fails=$((fails + 1))
+done
 echo "$count files, $fails failures"
 [[ $fails -eq 0 ]]

@@ -427,6 +427,8 @@ CppExpr Emitter::call(const ast::Expr &callee, const std::vector<ast::ExprPtr> *
     return newObject(callee, *args, info);
   if (info.ref == RefKind::TypeOfCall && args && !args->empty())
     return typeOf(*args);
+  if (info.ref == RefKind::VmtOffset && args && !args->empty())
+    return vmtOffset(*args);
   if (info.ref == RefKind::BuiltinCall && info.builtin) {
     callLoc_ = callee.loc;
     return builtinCall(*info.builtin, args);
@@ -634,6 +636,10 @@ CppExpr Emitter::addressOf(const ast::Expr &x) {
   // @@P: the procedural variable's own address
   if (const auto *u = ast::As<ast::UnaryExpr>(&x); u && u->op == ast::UnaryOp::AddressOf)
     return {"static_cast<void *>(&" + sub(*u->operand, kUnary) + ")"};
+  if (xi.ref == RefKind::ProcValue && xi.routine && xi.routine->level > 1)
+    return {localCodeName(*xi.routine) + ".address()"}; // a far local routine
+  if (xi.ref == RefKind::MethodCode)
+    return methodCode(x);
   if (xi.ref == RefKind::ProcValue && xi.routine)
     return {"reinterpret_cast<void *>(&" + routineRef(*xi.routine) + ")"};
   if (xi.type && xi.type->kind == TypeKind::Procedural)

@@ -138,6 +138,11 @@ void Checker::declarePredefined() {
     s->builtin = &b;
     symbols_.declare(scope_, s);
   }
+  // `System.Insert(...)`: System's identifiers qualified by the unit's name, as inside a
+  // TCollection descendant, whose methods Insert and Delete hide the string routines
+  Symbol *sys = symbols_.newSymbol(Symbol::Kind::Module, "System");
+  sys->unitScope = scope_;
+  symbols_.declare(scope_, sys);
 }
 
 void Checker::checkUses(const std::vector<ast::UsedUnit> &uses) {
@@ -358,6 +363,10 @@ void Checker::checkTypedConstInit(const ast::Expr &init, const Type *type) {
   }
   // A string typed constant may be initialised by a char; arrays of char by a string.
   checkExpr(init);
+  if (IsCodeAddressConstant(init)) {
+    checkAssignable(init, type); // Load: @T.Load, VmtLink: Ofs(TypeOf(T)^) (TStreamRec)
+    return;
+  }
   if (type->kind == TypeKind::Pointer &&
       (IsGlobalAddress(init) || (IsCharPointer(type) && isGlobalCharArray(init)))) {
     checkAssignable(init, type); // an address constant: P: PWord = @Target

@@ -97,6 +97,10 @@ bool SameType(const Type *a, const Type *b) {
     return a->openArray && b->openArray && SameType(a->base, b->base);
   case TypeKind::File: // two `file of T` of the same T, or two untyped `file`s
     return a->base && b->base ? SameType(a->base, b->base) : !a->base && !b->base;
+  case TypeKind::Pointer:
+    // `pointer` is one type, also when each unit's table has its own (typed pointer types
+    // are the same only when they are one declaration)
+    return !a->base && !b->base;
   default:
     return false;
   }

@@ -6,6 +6,7 @@ add_executable(runtime_tests
   pchar_test.cpp
   eigen_map_test.cpp
   real48_test.cpp
+  objects_test.cpp
   realfmt_test.cpp
   string_test.cpp
   system_test.cpp

@@ -11,7 +11,7 @@ using PTask = TTask *;
 #line 10 "objects_unit.pas"
 struct TTask : objects::TObject {
   objects::PString Title;
-  pas::integer Hours;
+  pas::Packed<pas::integer> Hours;
   bool Init(pas::string ATitle, pas::integer AHours); // constructor
   bool Load(objects::TStream &S); // constructor
   void Store(objects::TStream &S);

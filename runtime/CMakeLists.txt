@@ -6,6 +6,17 @@ add_library(roopl_rt STATIC
   src/crt.cpp
   src/dirs.cpp
   src/dos.cpp
+  src/dosmachine/bios.cpp
+  src/dosmachine/clock.cpp
+  src/dosmachine/dos_unit.cpp
+  src/dosmachine/dosint.cpp
+  src/dosmachine/drives.cpp
+  src/dosmachine/guard.cpp
+  src/dosmachine/interrupts.cpp
+  src/dosmachine/keyboard.cpp
+  src/dosmachine/memory.cpp
+  src/dosmachine/screen.cpp
+  src/dosmachine/segments.cpp
   src/fileio.cpp
   src/files.cpp
   src/realfmt.cpp

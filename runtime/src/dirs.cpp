@@ -1,4 +1,5 @@
-// ChDir, MkDir, RmDir, GetDir, FileMode.
+// ChDir, MkDir, RmDir, GetDir, FileMode, on the DOS machine's drives (dosmachine/drives.hpp).
+#include "dosmachine/drives.hpp"
 #include "state.hpp"
 
 #include <roopl/rt/dirs.hpp>
@@ -11,15 +12,25 @@
 namespace pas {
 
 namespace {
-std::string host(StrArg s) {
+std::string text(StrArg s) {
   std::string r;
   for (int i = 0; i < s.size(); ++i)
-    r.push_back(s[i] == '\\' ? '/' : static_cast<char>(s[i]));
-  if (r.size() >= 2 && r[1] == ':') // a DOS drive letter
-    r.erase(0, 2);
-  if (r.empty())
-    r = ".";
+    r.push_back(static_cast<char>(s[i]));
   return r;
+}
+
+/// Records a DOS error code (the first one stays) and raises it under {$I+}.
+void report(int code, DirCheck c) {
+  if (code == 0)
+    return;
+  auto &res = detail::system_state().in_out_res;
+  if (res == 0)
+    res = code;
+  if (c.check) {
+    int r = res;
+    res = 0;
+    RunError(r, c.loc);
+  }
 }
 
 void finish(int rc, DirCheck c) {
@@ -50,24 +61,33 @@ bool pending(DirCheck c) {
 
 void ChDir(StrArg dir, DirCheck c) {
   if (!pending(c))
-    finish(::chdir(host(dir).c_str()), c);
-}
-void MkDir(StrArg dir, DirCheck c) {
-  if (!pending(c))
-    finish(::mkdir(host(dir).c_str(), 0777), c);
-}
-void RmDir(StrArg dir, DirCheck c) {
-  if (!pending(c))
-    finish(::rmdir(host(dir).c_str()), c);
+    report(pc::drives::change_dir(text(dir)), c);
 }
 
-void GetDir(long long /*drive*/, string &s) {
-  char buf[4096];
-  if (!::getcwd(buf, sizeof buf)) {
-    s = "";
+void MkDir(StrArg dir, DirCheck c) {
+  if (pending(c))
     return;
-  }
-  std::string d(buf);
+  pc::drives::Resolved r = pc::drives::resolve(text(dir));
+  if (r.error)
+    report(r.error, c);
+  else
+    finish(::mkdir(r.host.c_str(), 0777), c);
+}
+
+void RmDir(StrArg dir, DirCheck c) {
+  if (pending(c))
+    return;
+  pc::drives::Resolved r = pc::drives::resolve(text(dir));
+  if (r.error)
+    report(r.error, c);
+  else if (r.exists && r.host == pc::drives::resolve(".").host)
+    report(pc::drives::kCurrentDirectory, c); // DOS refuses to remove the current directory
+  else
+    finish(::rmdir(r.host.c_str()), c);
+}
+
+void GetDir(long long drive, string &s) {
+  std::string d = pc::drives::get_dir(static_cast<int>(drive));
   s = string(StrArg(reinterpret_cast<const Char *>(d.data()),
                     static_cast<int>(d.size() > 255 ? 255 : d.size())));
 }

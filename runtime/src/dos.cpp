@@ -1,4 +1,8 @@
 // The Dos unit over POSIX: dates, times, directory search, file attributes, environment.
+// File names go through the DOS machine's drives (dosmachine/drives.hpp).
+#include "dosmachine/drives.hpp"
+
+#include <roopl/rt/pcmem.hpp>
 #include <roopl/units/dos.hpp>
 
 #include <algorithm>
@@ -26,44 +30,19 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string host(pas::StrArg s) {
+std::string text(pas::StrArg s) {
   std::string r;
   for (int i = 0; i < s.size(); ++i)
-    r.push_back(s[i] == '\\' ? '/' : static_cast<char>(s[i]));
-  if (r.size() >= 2 && r[1] == ':' && std::isalpha(static_cast<unsigned char>(r[0])))
-    r.erase(0, 2);
+    r.push_back(static_cast<char>(s[i]));
   return r;
 }
+
+/// The host path of a DOS file name (drives.hpp).
+std::string host(pas::StrArg s) { return pas::pc::drives::resolve(text(s)).host; }
 
 template <int N> pas::String<N> to_pascal(const std::string &s) {
   return pas::String<N>(pas::StrArg(reinterpret_cast<const pas::Char *>(s.data()),
                                     static_cast<int>(s.size() > 255 ? 255 : s.size())));
-}
-
-/// Case-insensitive glob over one name part: * any run, ? any one character.
-bool glob(const char *p, const char *n) {
-  if (*p == '\0')
-    return *n == '\0';
-  if (*p == '*')
-    return glob(p + 1, n) || (*n != '\0' && glob(p, n + 1));
-  if (*n == '\0')
-    return false;
-  if (*p != '?' && std::toupper(static_cast<unsigned char>(*p)) !=
-                       std::toupper(static_cast<unsigned char>(*n)))
-    return false;
-  return glob(p + 1, n + 1);
-}
-
-/// DOS matching: name and extension separately; "*.*" matches names without extension too.
-bool dos_match(const std::string &pattern, const std::string &name) {
-  auto pd = pattern.rfind('.');
-  if (pd == std::string::npos)
-    return glob(pattern.c_str(), name.c_str());
-  auto nd = name.rfind('.');
-  std::string pn = pattern.substr(0, pd), pe = pattern.substr(pd + 1);
-  std::string nn = nd == std::string::npos || nd == 0 ? name : name.substr(0, nd);
-  std::string ne = nd == std::string::npos || nd == 0 ? "" : name.substr(nd + 1);
-  return glob(pn.c_str(), nn.c_str()) && glob(pe.c_str(), ne.c_str());
 }
 
 pas::longint pack(const std::tm &t) {
@@ -238,42 +217,15 @@ void SetFAttr(pas::FileRec &f, pas::word attr) {
 }
 
 void FindFirst(pas::StrArg path, pas::word attr, SearchRec &s) {
-  std::string p = host(path);
-  fs::path full(p.empty() ? "*.*" : p);
-  std::string pattern = full.filename().string();
-  fs::path dir = full.has_parent_path() ? full.parent_path() : fs::path(".");
-  std::error_code ec;
-  if (!fs::is_directory(dir, ec)) {
-    DosError = 3;
+  std::vector<pas::pc::drives::Found> entries;
+  int e = pas::pc::drives::find(text(path), static_cast<std::uint8_t>(attr), entries);
+  if (e != 0) {
+    DosError = static_cast<pas::integer>(e);
     return;
   }
   std::vector<Found> found;
-  std::vector<std::string> names = {".", ".."};
-  for (const auto &e : fs::directory_iterator(dir, ec))
-    names.push_back(e.path().filename().string());
-  std::sort(names.begin() + 2, names.end());
-  for (const auto &name : names) {
-    if (!dos_match(pattern, name))
-      continue;
-    std::string entry = (dir / name).string();
-    struct stat st{};
-    if (stat(entry.c_str(), &st) != 0)
-      continue;
-    pas::byte a = attributes(entry, st);
-    // Normal files always match; directories and hidden files only when asked for.
-    if ((a & Directory) && !(attr & Directory))
-      continue;
-    if ((a & Hidden) && !(attr & Hidden))
-      continue;
-    if ((name == "." || name == "..") && dir == fs::path("/"))
-      continue;
-    found.push_back({name, a, dos_time(st.st_mtime),
-                     static_cast<pas::longint>(st.st_size > 0x7FFFFFFF ? 0x7FFFFFFF : st.st_size)});
-  }
-  if (found.empty()) {
-    DosError = 18;
-    return;
-  }
+  for (const auto &f : entries)
+    found.push_back({f.name, f.attr, f.time, f.size});
   auto &all = dos_state();
   std::uint32_t id = all.next_id++;
   all.open[id] = std::move(found);
@@ -301,28 +253,25 @@ void FSplit(pas::StrArg path, DirStr &dir, NameStr &name, ExtStr &ext) {
   ext = to_pascal<4>(e);
 }
 
-PathStr FExpand(pas::StrArg path) {
-  std::error_code ec;
-  fs::path p = fs::absolute(fs::path(host(path)), ec).lexically_normal();
-  return to_pascal<79>(p.string());
-}
+PathStr FExpand(pas::StrArg path) { return to_pascal<79>(pas::pc::drives::expand(text(path))); }
 
 PathStr FSearch(pas::StrArg path, pas::StrArg dirlist) {
-  std::string name = host(path);
+  // The current directory first, then each folder of the list; the result is spelled as the
+  // program spelled it (folder, separator, name), as TP's FSearch gives it.
+  std::string name = text(path);
   std::error_code ec;
-  if (fs::is_regular_file(name, ec))
+  if (fs::is_regular_file(pas::pc::drives::resolve(name).host, ec))
     return to_pascal<79>(name);
-  std::string list;
-  for (int i = 0; i < dirlist.size(); ++i)
-    list.push_back(static_cast<char>(dirlist[i]));
+  std::string list = text(dirlist);
   std::size_t start = 0;
   while (start <= list.size()) {
     std::size_t end = list.find(';', start);
-    std::string d = host(pas::StrArg(reinterpret_cast<const pas::Char *>(list.data() + start),
-                                     static_cast<int>((end == std::string::npos ? list.size() : end) - start)));
+    std::string d = list.substr(start, (end == std::string::npos ? list.size() : end) - start);
     if (!d.empty()) {
-      std::string candidate = (fs::path(d) / name).string();
-      if (fs::is_regular_file(candidate, ec))
+      const bool host_dir = d[0] == '/' && d.find('\\') == std::string::npos;
+      const char sep = host_dir ? '/' : '\\';
+      std::string candidate = d.back() == sep || d.back() == ':' ? d + name : d + sep + name;
+      if (fs::is_regular_file(pas::pc::drives::resolve(candidate).host, ec))
         return to_pascal<79>(candidate);
     }
     if (end == std::string::npos)
@@ -353,20 +302,18 @@ pas::string EnvStr(pas::integer index) {
   return to_pascal<255>(environ[index - 1]);
 }
 
-pas::longint DiskFree(pas::byte) {
-  struct statvfs v{};
-  if (statvfs(".", &v) != 0)
+pas::longint DiskFree(pas::byte drive) {
+  unsigned long long free = 0, total = 0;
+  if (!pas::pc::drives::disk_space(drive, free, total))
     return -1; // TP: an invalid drive
-  unsigned long long bytes = static_cast<unsigned long long>(v.f_bavail) * v.f_frsize;
-  return static_cast<pas::longint>(std::min<unsigned long long>(bytes, 0x7FFFFFFF));
+  return static_cast<pas::longint>(std::min<unsigned long long>(free, 0x7FFFFFFF));
 }
 
-pas::longint DiskSize(pas::byte) {
-  struct statvfs v{};
-  if (statvfs(".", &v) != 0)
+pas::longint DiskSize(pas::byte drive) {
+  unsigned long long free = 0, total = 0;
+  if (!pas::pc::drives::disk_space(drive, free, total))
     return -1;
-  unsigned long long bytes = static_cast<unsigned long long>(v.f_blocks) * v.f_frsize;
-  return static_cast<pas::longint>(std::min<unsigned long long>(bytes, 0x7FFFFFFF));
+  return static_cast<pas::longint>(std::min<unsigned long long>(total, 0x7FFFFFFF));
 }
 
 void Exec(pas::StrArg path, pas::StrArg cmdline) {
@@ -388,7 +335,7 @@ void Exec(pas::StrArg path, pas::StrArg cmdline) {
 }
 
 pas::word DosExitCode() { return static_cast<pas::word>(dos_state().last_exit & 0xFF); }
-void SwapVectors() {}
+void SwapVectors() { pas::pc::swap_vectors(); }
 pas::word DosVersion() { return 5; }
 void GetCBreak(bool &on) { on = dos_state().cbreak; }
 void SetCBreak(bool on) { dos_state().cbreak = on; }

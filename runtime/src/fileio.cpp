@@ -4,13 +4,12 @@
 // so Read(c) at the end of a line gives #13 and then #10 as TP's did, and a CR LF file reads
 // the same. Ctrl-Z (#26) ends a text file as in TP.
 #include "fileio.hpp"
+#include "dosmachine/drives.hpp"
 #include "state.hpp"
 
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
-#include <filesystem>
-#include <strings.h>
 
 namespace pas::detail {
 
@@ -94,39 +93,9 @@ int errno_code() {
   }
 }
 
-/// The host path for a Pascal file name: as written if it exists, else the first
-/// case-insensitive match of each component (DOS names are case-insensitive).
-std::string host_path(const char *name) {
-  std::string path(name);
-  for (auto &ch : path)
-    if (ch == '\\')
-      ch = '/';
-  std::error_code ec;
-  if (path.empty() || std::filesystem::exists(path, ec))
-    return path;
-  std::filesystem::path p(path), out;
-  for (const auto &part : p) {
-    std::filesystem::path candidate = out / part;
-    if (part == "/" || part == "." || part == ".." || std::filesystem::exists(candidate, ec)) {
-      out = candidate;
-      continue;
-    }
-    std::string want = part.string();
-    bool found = false;
-    std::filesystem::path dir = out.empty() ? std::filesystem::path(".") : out;
-    for (const auto &entry : std::filesystem::directory_iterator(dir, ec)) {
-      std::string have = entry.path().filename().string();
-      if (have.size() == want.size() && strncasecmp(have.c_str(), want.c_str(), want.size()) == 0) {
-        out /= have;
-        found = true;
-        break;
-      }
-    }
-    if (!found)
-      out = candidate;
-  }
-  return out.string();
-}
+/// The host path for a Pascal file name: a DOS path on the mapped drives, or a host path
+/// (dosmachine/drives.hpp).
+std::string host_path(const char *name) { return pc::drives::resolve(name).host; }
 
 void close_stream(FileRec &f) {
   if (f.fp_) {
@@ -149,8 +118,29 @@ void open(IOArg &a, const char *mode, FileRec::Mode m) {
     f.mode_ = m;
     return;
   }
+  pc::drives::Resolved where = pc::drives::resolve(f.name_);
+  using Device = pc::drives::Resolved::Device;
+  if (where.device == Device::Con && f.kind_ == FileRec::Kind::Text) {
+    // CON: the console, as the standard input or output
+    f.std_ = m == FileRec::Mode::Input ? FileRec::Std::In : FileRec::Std::Out;
+    f.mode_ = m;
+    return;
+  }
+  if (where.error != 0) {
+    f.mode_ = FileRec::Mode::Closed;
+    fail(where.error);
+    return;
+  }
+  std::string path = where.host;
+  if (where.device == Device::Con)
+    path = m == FileRec::Mode::Input ? "/dev/stdin" : "/dev/stdout";
+  if (where.device == Device::Prn) {
+    // the printer: the Printer unit's file (ROOPL_PRINTER, else LST.TXT here)
+    const char *printer = std::getenv("ROOPL_PRINTER");
+    path = pc::drives::resolve(printer && *printer ? printer : "lst.txt").host;
+  }
   f.std_ = FileRec::Std::None;
-  std::FILE *fp = std::fopen(host_path(f.name_).c_str(), mode);
+  std::FILE *fp = std::fopen(path.c_str(), mode);
   if (!fp) {
     f.mode_ = FileRec::Mode::Closed;
     fail(errno_code());

@@ -1,4 +1,5 @@
 // Program start and end: Init, Halt, RunError, ExitCode, ParamCount, ParamStr.
+#include "dosmachine/machine.hpp"
 #include "state.hpp"
 
 #include <roopl/rt/loc.hpp>
@@ -18,10 +19,19 @@ SystemState &system_state() {
 }
 } // namespace detail
 
-void Init(int argc, char **argv) {
+void Init(int argc, char **argv, Loc loc) {
   auto &st = detail::system_state();
   st.argc = argc;
   st.argv = argv;
+  // The DOS machine's start: the segments of the program's data and stack, the stack limit
+  // and the fault handlers (no signal ends the program), Ctrl-C as int $1B/$23.
+  char top;
+  pc::set_program_file(loc.file);
+  pc::init_segments(&top);
+  pc::init_guard(&top);
+  pc::init_break();
+  if (pc::memory_exists()) // a unit's initialization used it before the command line was known
+    pc::fill_program_areas(argc, argv);
 }
 
 namespace {
@@ -34,8 +44,15 @@ namespace {
     proc();
   }
   detail::flush_all_output();
+  pc::screen::restore_terminal();
   if (st.error_addr) {
-    std::printf("Runtime error %d at %s:%u\n", st.exit_code, st.error_file, st.error_line);
+    // A fault the signal handlers caught has no line (guard.cpp).
+    if (st.error_line != 0)
+      std::printf("Runtime error %d at %s:%u\n", st.exit_code, st.error_file, st.error_line);
+    else if (*st.error_file)
+      std::printf("Runtime error %d at %s\n", st.exit_code, st.error_file);
+    else
+      std::printf("Runtime error %d\n", st.exit_code);
     std::fflush(stdout);
   }
   std::exit(st.exit_code & 0xFF);

@@ -1,8 +1,6 @@
 { The Dos unit's interface for roopc: what `uses Dos` declares. Its C++ is in the runtime
   library (runtime/include/roopl/units/dos.hpp, runtime/src/dos.cpp, namespace dos), so roopc
-  reads this file for the declarations and includes that header instead of translating it.
-  Intr, MsDos, GetIntVec, SetIntVec, Keep and the Registers record are not provided (real-mode
-  DOS calls have no meaning here). }
+  reads this file for the declarations and includes that header instead of translating it. }
 unit Dos;
 
 interface
@@ -62,6 +60,24 @@ function GetEnv(EnvVar: string): string; external 'dos::GetEnv';
 procedure SwapVectors; external 'dos::SwapVectors';
 procedure Exec(Path: PathStr; ComLine: ComStr); external 'dos::Exec';
 function DosExitCode: Word; external 'dos::DosExitCode';
+
+{ The DOS machine: registers, interrupts, vectors, Keep (runtime/src/dosmachine/dos_unit.cpp) }
+const
+  FCarry = $0001; FParity = $0004; FAuxiliary = $0010; FZero = $0040; FSign = $0080;
+  FOverflow = $0800;
+
+type
+  Registers = record
+    case Integer of
+      0: (AX, BX, CX, DX, BP, SI, DI, DS, ES, Flags: Word);
+      1: (AL, AH, BL, BH, CL, CH, DL, DH: Byte);
+  end;
+
+procedure Intr(IntNo: Byte; var Regs: Registers); external 'dos::Intr';
+procedure MsDos(var Regs: Registers); external 'dos::MsDos';
+procedure GetIntVec(IntNo: Byte; var Vector: Pointer); external 'dos::GetIntVec';
+procedure SetIntVec(IntNo: Byte; Vector: Pointer); external 'dos::SetIntVec';
+procedure Keep(ExitCode: Word); external 'dos::Keep';
 
 implementation
 

@@ -3,7 +3,8 @@
   gives the program back DOS's standard output after `uses Crt`, so what it prints can be
   redirected. TextColor, TextBackground, HighVideo and LowVideo change TextAttr as TP's Crt
   does (foreground in bits 0..3, background 4..6, blink 7); Window sets WindMin and WindMax
-  (column - 1 in the low byte, row - 1 in the high byte); KeyPressed sees no key. }
+  (column - 1 in the low byte, row - 1 in the high byte); KeyPressed is true at the end of a
+  redirected input (here there is none). }
 program CrtAttrs;
 
 uses Crt;

@@ -3,6 +3,7 @@ add_executable(runtime_tests
   arith_test.cpp
   crt_test.cpp
   dos_test.cpp
+  dosmachine_test.cpp
   eigen_map_test.cpp
   realfmt_test.cpp
   string_test.cpp

@@ -72,14 +72,17 @@ protected:
   std::string dir;
 };
 
+// FindFirst gives DOS's names: upper case, 8.3 (a host name that is none gets an alias).
 TEST_F(DosFiles, FindFirstMatchesDosWildcardsCaseInsensitively) {
-  EXPECT_EQ(find("*.PAS", dos::Archive), (std::set<std::string>{"ONE.PAS", "two.pas"}));
-  EXPECT_EQ(find("t*.*", 0), (std::set<std::string>{"three.txt", "two.pas"}));
-  EXPECT_EQ(find("*.*", 0), (std::set<std::string>{"ONE.PAS", "README", "three.txt", "two.pas"}));
+  EXPECT_EQ(find("*.PAS", dos::Archive), (std::set<std::string>{"ONE.PAS", "TWO.PAS"}));
+  EXPECT_EQ(find("t*.*", 0), (std::set<std::string>{"THREE.TXT", "TWO.PAS"}));
+  EXPECT_EQ(find("*.*", 0), (std::set<std::string>{"ONE.PAS", "README", "THREE.TXT", "TWO.PAS"}));
   EXPECT_EQ(find("*.*", dos::AnyFile),
-            (std::set<std::string>{".", "..", ".hidden", "ONE.PAS", "README", "SUB", "three.txt",
-                                   "two.pas"}));
+            (std::set<std::string>{".", "..", "HIDDEN~1", "ONE.PAS", "README", "SUB", "THREE.TXT",
+                                   "TWO.PAS"}));
   EXPECT_EQ(find("?NE.PAS", 0), (std::set<std::string>{"ONE.PAS"}));
+  // "*" is "*." to DOS: the names without an extension
+  EXPECT_EQ(find("*", 0), (std::set<std::string>{"README"}));
   dos::SearchRec s{};
   dos::FindFirst(pstr(dir + "/one.pas"), 0, s);
   EXPECT_EQ(dos::DosError, 0);

@@ -19,8 +19,10 @@ struct Loc {
   }
 };
 
-/// Records the command line for ParamCount/ParamStr; called first by the generated main().
-void Init(int argc, char **argv);
+/// Records the command line for ParamCount/ParamStr and starts the DOS machine (stack limit,
+/// fault handlers, Ctrl-C); called first by the generated main(), whose line names the
+/// program's file for the errors without a line.
+void Init(int argc, char **argv, Loc loc = Loc::current());
 
 /// Ends the program as TP's Halt: ExitCode := code, the exit procedures run (the ExitProc
 /// chain, last installed first), every output file is flushed, and the process exits with

@@ -4,11 +4,14 @@
 // name and extension matched separately, case-insensitively) against the host directory.
 // File attributes are derived: Directory, ReadOnly (no write permission), Hidden (a name
 // starting with '.'), Archive (a regular file). SetDate/SetTime do nothing (a program may not
-// set the host clock); DiskFree/DiskSize are clamped to longint; Intr/MsDos and the
-// interrupt vector routines are not supported (roopc rejects them). See runtime/README.md.
+// set the host clock); DiskFree/DiskSize are clamped to longint. File names are DOS paths on
+// the drives the environment maps (ROOPL_DRIVE_X; C: is the starting folder). Intr and MsDos
+// reach the DOS machine's emulated services and the program's interrupt procedures.
+// See runtime/README.md and docs/dos.md.
 #pragma once
 
 #include <roopl/rt/array.hpp>
+#include <roopl/rt/loc.hpp>
 #include <roopl/rt/string.hpp>
 #include <roopl/rt/text.hpp>
 #include <roopl/rt/types.hpp>
@@ -84,5 +87,33 @@ void GetCBreak(bool &on);
 void SetCBreak(bool on);
 void GetVerify(bool &on);
 void SetVerify(bool on);
+
+// ---- The DOS machine: registers, interrupts, vectors, Keep (runtime/src/dosmachine/dos_unit.cpp)
+
+// Flags in Registers.Flags.
+inline constexpr pas::word FCarry = 0x0001, FParity = 0x0004, FAuxiliary = 0x0010,
+                           FZero = 0x0040, FSign = 0x0080, FOverflow = 0x0800;
+
+/// TP's Registers: AX..Flags as words, overlaid by AL, AH, BL, BH, CL, CH, DL, DH (the record's
+/// two variants, as roopc names them).
+struct Registers {
+  union {
+    struct {
+      pas::word AX, BX, CX, DX, BP, SI, DI, DS, ES, Flags;
+    } variant_0;
+    struct {
+      pas::byte AL, AH, BL, BH, CL, CH, DL, DH;
+    } variant_1;
+  };
+};
+
+/// Intr(IntNo, Regs): the interrupt's service with these registers; MsDos(Regs) is Intr($21).
+/// A service the machine does not emulate stops the program with a message naming it.
+void Intr(pas::byte IntNo, Registers &Regs, pas::Loc loc = pas::Loc::current());
+void MsDos(Registers &Regs, pas::Loc loc = pas::Loc::current());
+void GetIntVec(pas::byte IntNo, void *&Vector);
+void SetIntVec(pas::byte IntNo, void *Vector, pas::Loc loc = pas::Loc::current());
+/// Keep(ExitCode): DOS would keep the program resident; here it ends (the output is flushed).
+[[noreturn]] void Keep(pas::word ExitCode);
 
 } // namespace dos

@@ -4,6 +4,7 @@
 // while a code is pending, I/O operations do nothing; under {$I+} (IOArg::check) the code is
 // raised as a run-time error at the caller's line, under {$I-} it waits for IOResult.
 // Writeln writes a bare LF.
+#include "dosmachine/machine.hpp"
 #include "fileio.hpp"
 #include "realfmt.hpp"
 #include "state.hpp"
@@ -32,6 +33,13 @@ std::string read_token(FileRec &f) {
   for (int c = peek(f); c != EOF && !blank(c); c = peek(f))
     tok.push_back(static_cast<char>(next(f)));
   return tok;
+}
+
+/// A read of the standard input at its end: counted, so that a program that keeps asking an
+/// input that cannot deliver is stopped (dosmachine/keyboard.cpp).
+void note_read(IOArg &f) {
+  if (f.f.std_ == FileRec::Std::In && !f.f.fp_ && peek(f.f) == EOF)
+    pc::keyboard::read_at_end(f.loc);
 }
 
 /// Left padding: `width - len` blanks when the width is larger than the text.
@@ -133,6 +141,7 @@ void bad_text_argument(IOArg &f) {
 Char get_char(IOArg &f) {
   if (in_out_res() != 0)
     return 0;
+  note_read(f);
   int c = next(f.f);
   return c == EOF ? static_cast<Char>(CtrlZ) : static_cast<Char>(c);
 }
@@ -140,6 +149,7 @@ Char get_char(IOArg &f) {
 long long get_int(IOArg &f) {
   if (in_out_res() != 0)
     return 0;
+  note_read(f);
   std::string tok = read_token(f.f);
   if (tok.empty())
     return 0; // at the end of the file TP reads 0 without an error
@@ -157,6 +167,7 @@ long long get_int(IOArg &f) {
 long double get_real(IOArg &f) {
   if (in_out_res() != 0)
     return 0;
+  note_read(f);
   std::string tok = read_token(f.f);
   if (tok.empty())
     return 0;
@@ -183,6 +194,7 @@ int get_str(IOArg &f, Char *dst, int max) {
 void get_eol(IOArg &f) {
   if (in_out_res() != 0)
     return;
+  note_read(f);
   for (int c = next(f.f); c != EOF && c != '\n'; c = next(f.f)) {
   }
 }

@@ -47,3 +47,19 @@ if(TARGET roopc AND TARGET roopl_rt AND TARGET val2sim)
             $<TARGET_FILE:val2sim> ${CMAKE_CURRENT_BINARY_DIR}/ctrl_c_tcp)
   set_tests_properties(e2e.link.ctrl_c_tcp PROPERTIES LABELS e2e TIMEOUT 600)
 endif()
+
+# The DOS machine's screen on a terminal: a program writing video memory and through Crt runs
+# on a pseudo-terminal, and the escape sequences it sends must put the right characters in
+# the right colours at the right cells (screen/NAME.expect, checked by screen_check).
+if(TARGET roopc AND TARGET roopl_rt)
+  add_executable(screen_check screen_check.cpp)
+  file(GLOB screen_tests ${CMAKE_CURRENT_SOURCE_DIR}/screen/*.pas)
+  foreach(pas IN LISTS screen_tests)
+    get_filename_component(name ${pas} NAME_WE)
+    add_test(NAME e2e.screen.${name}
+      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/screen_test.sh $<TARGET_FILE:roopc>
+              $<TARGET_FILE:screen_check> ${CMAKE_CURRENT_SOURCE_DIR}/screen/${name}
+              ${CMAKE_CURRENT_BINARY_DIR}/screen/${name})
+    set_tests_properties(e2e.screen.${name} PROPERTIES LABELS e2e TIMEOUT 600)
+  endforeach()
+endif()

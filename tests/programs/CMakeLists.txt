@@ -3,8 +3,8 @@
 # `fail_objects` must be rejected by roopc (check-fail.sh); all others are built with
 # `roopc build`, run, and their
 # stdout and exit status compared with NAME.out and NAME.exit (run-program.sh).
-set(ROOPL_PROGRAM_FOLDERS "core;fail;tp7;objects;fail_objects;roopl;legacy" CACHE STRING
-  "Folders of tests/programs whose programs become CTest tests (core, fail, tp7, objects, fail_objects, roopl, legacy)")
+set(ROOPL_PROGRAM_FOLDERS "core;fail;tp7;objects;fail_objects;roopl;legacy;dosmachine" CACHE STRING
+  "Folders of tests/programs whose programs become CTest tests (core, fail, tp7, objects, fail_objects, roopl, legacy, dosmachine)")
 
 # roopl_test_programs(FOLDER OUT_VAR): the test programs of FOLDER, as absolute paths: every
 # FOLDER/*.pas, and FOLDER/<test>/main.pas for multi-file tests (a folder per test).

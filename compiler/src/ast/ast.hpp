@@ -228,6 +228,7 @@ struct IndexExpr : Expr {
   ROOPC_AST_KIND(IndexExpr)
   ExprPtr base;
   std::vector<ExprPtr> indices;
+  ExprPtr offset; // Mem[Seg:Ofs]: indices holds Seg, this Ofs
 };
 
 // callee(args): a routine call, a method call (callee is a FieldExpr), a typecast `Byte(c)`,
@@ -424,7 +425,7 @@ struct ParamGroup {
   TypePtr type; // null for an untyped var/const parameter; OpenArrayType for `array of T`
 };
 
-// The directives after a heading. The parser reports "not supported" for interrupt, inline and
+// The directives after a heading. The parser reports "not supported" for inline and
 // assembler, but records them anyway.
 struct RoutineDirectives {
   bool forward = false;
@@ -642,7 +643,9 @@ struct VarDecl : Decl {
   ROOPC_AST_KIND(VarDecl)
   std::vector<Ident> names;
   TypePtr type;
-  ExprPtr absolute; // optional; not supported (the parser reports it)
+  // `absolute X` (the variable X) or `absolute Seg:Ofs` (absolute is Seg, absolute_offset Ofs)
+  ExprPtr absolute;
+  ExprPtr absolute_offset;
 };
 
 struct RoutineDecl;

@@ -204,6 +204,10 @@ void Dumper::Visit(const Node &node) {
     if (d.absolute) {
       out += " (absolute";
       Sub(*d.absolute);
+      if (d.absolute_offset) {
+        out += " :";
+        Sub(*d.absolute_offset);
+      }
       out += ')';
     }
     break;
@@ -412,6 +416,10 @@ void Dumper::Visit(const Node &node) {
     Opt(e.base.get());
     for (const ExprPtr &i : e.indices)
       Opt(i.get());
+    if (e.offset) {
+      out += " :";
+      Opt(e.offset.get());
+    }
     break;
   }
   case NodeKind::CallExpr: {

@@ -50,7 +50,10 @@ std::string Compiler() {
 std::vector<std::string> CompileCommand(const BuildOptions &o, const RuntimePaths &rt,
                                         const std::string &cpp, const std::string &units,
                                         const std::string &exe) {
-  std::vector<std::string> cmd = {Compiler(), "-std=c++20", "-fwrapv", "-fno-strict-aliasing"};
+  // -fno-optimize-sibling-calls: TP makes every call, so unbounded recursion ends in error 202
+  // (pas::StackCheck) instead of becoming a loop that never ends
+  std::vector<std::string> cmd = {Compiler(), "-std=c++20", "-fwrapv", "-fno-strict-aliasing",
+                                  "-fno-optimize-sibling-calls"};
   if (o.debug) {
     cmd.push_back("-g");
     cmd.push_back("-O0");

@@ -3,6 +3,7 @@
 add_library(roopc_emit STATIC
   cpp_writer.cpp
   emit_decl.cpp
+  emit_dosmachine.cpp
   emit_expr.cpp
   emit_object.cpp
   emit_stmt.cpp

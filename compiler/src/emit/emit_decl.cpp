@@ -660,6 +660,8 @@ void Emitter::emitVar(const ast::VarDecl &d, DeclMode mode) {
   const auto &syms = it->second;
   if (mode != DeclMode::InterfaceDefinitions)
     declareAnonymous(syms[0]->type, syms[0]->name);
+  if (emitAbsoluteVar(syms, mode)) // emit_dosmachine.cpp
+    return;
   const std::string type = cppType(syms[0]->type);
   if (mode == DeclMode::Interface) {
     for (const Symbol *sym : syms)
@@ -784,6 +786,8 @@ std::string Emitter::fieldPath(const Type *t, std::size_t index) const {
 }
 
 std::string Emitter::paramList(const Routine &r) {
+  if (r.interrupt)
+    return interruptParams(); // its parameters are the registers (emit_dosmachine.cpp)
   std::string s;
   for (std::size_t i = 0; i < r.params.size(); ++i) {
     const Param &p = r.params[i];
@@ -799,6 +803,8 @@ std::string Emitter::paramList(const Routine &r) {
 }
 
 std::string Emitter::functionType(const Routine &r) {
+  if (r.interrupt)
+    return "void(pas::InterruptFrame &)";
   std::string s = (r.result ? cppType(r.result) : std::string("void")) + "(";
   for (std::size_t i = 0; i < r.params.size(); ++i) {
     const Param &p = r.params[i];
@@ -887,6 +893,7 @@ void Emitter::emitRoutineBody(const ast::RoutineDecl &d, const Routine &r) {
   outerLoops.swap(breakables_);
   routineStack_.push_back(&r);
   ++level_;
+  routinePrologue(d, r); // the stack check, an interrupt procedure's registers
   if (r.method && r.method->kind == Method::Kind::Constructor)
     w_.line("bool " + CppName(r.name) + "_result = true; // false after Fail");
   else if (r.result)

@@ -102,8 +102,8 @@ std::string Emitter::sub(const ast::Expr &e, int prec, bool loose) {
 CppExpr Emitter::expr(const ast::Expr &e) { return exprImpl(e, false); }
 CppExpr Emitter::exprLoose(const ast::Expr &e) { return exprImpl(e, true); }
 
-bool Emitter::switchAt(SourceLoc loc, const char *letter) const {
-  bool on = false;
+bool Emitter::switchAt(SourceLoc loc, const char *letter, bool byDefault) const {
+  bool on = byDefault;
   for (const ast::Directive &d : p_.module->directives) {
     if (d.loc.file != loc.file || d.loc.offset > loc.offset)
       continue;
@@ -221,7 +221,7 @@ CppExpr Emitter::exprCore(const ast::Expr &e, bool loose) {
       // Unit.Name
       if (info.ref == RefKind::RoutineCall || info.ref == RefKind::BuiltinCall)
         return call(e, nullptr, info);
-      return {symbolName(*info.symbol)};
+      return {variableRef(*info.symbol)};
     }
     const Type *bt = p_.info(*f.base).type;
     std::string field = CppName(f.field.name);
@@ -231,13 +231,13 @@ CppExpr Emitter::exprCore(const ast::Expr &e, bool loose) {
       field = CppName(info.symbol->name); // an object's field, perhaps inherited
     if (p_.info(*f.base).ref == RefKind::SelfRef)
       return {"this->" + field};
-    // p^.field reads best as p->field
+    // p^.field reads best as p->field; nil is run-time error 216 (rt/guard.hpp)
     if (const auto *d = ast::As<ast::DerefExpr>(f.base.get()))
-      return {sub(*d->operand, kPostfix) + "->" + field};
+      return {"pas::Deref(" + expr(*d->operand).text + ")->" + field};
     return {sub(*f.base, kPostfix) + "." + field};
   }
   case ast::NodeKind::DerefExpr:
-    return {"*" + sub(*ast::Cast<ast::DerefExpr>(e).operand, kUnary), kUnary};
+    return {"*pas::Deref(" + expr(*ast::Cast<ast::DerefExpr>(e).operand).text + ")", kUnary};
   case ast::NodeKind::NilLiteral:
     return {"nullptr"};
   case ast::NodeKind::SetExpr: {
@@ -257,6 +257,8 @@ CppExpr Emitter::exprCore(const ast::Expr &e, bool loose) {
   }
   case ast::NodeKind::IndexExpr: {
     const auto &ix = ast::Cast<ast::IndexExpr>(e);
+    if (info.builtin) // Mem[seg:ofs], Port[p]
+      return machineIndex(ix, *info.builtin);
     std::string s = sub(*ix.base, kPostfix);
     const bool checked = rangeChecksAt(e.loc);
     for (const ast::ExprPtr &i : ix.indices)
@@ -333,7 +335,7 @@ CppExpr Emitter::name(const ast::NameExpr &e) {
     break;
   }
   if (info.symbol)
-    return {symbolName(*info.symbol)};
+    return {variableRef(*info.symbol)};
   return {CppName(e.name.name)};
 }
 
@@ -455,6 +457,8 @@ CppExpr Emitter::call(const ast::Expr &callee, const std::vector<ast::ExprPtr> *
 }
 
 CppExpr Emitter::builtinCall(const BuiltinInfo &b, const std::vector<ast::ExprPtr> *args) {
+  if (b.shape == BuiltinShape::MachineShape)
+    return machineBuiltin(b, args); // emit_dosmachine.cpp
   const std::size_t n = args ? args->size() : 0;
   auto arg = [&](std::size_t i) { return expr(*(*args)[i]).text; };
   switch (b.shape) {
@@ -597,6 +601,8 @@ CppExpr Emitter::addressOf(const ast::Expr &x) {
   if ((xi.type && xi.type->kind == TypeKind::Void) ||
       (xi.ref == RefKind::Parameter && xi.symbol && xi.symbol->mode == Param::Mode::Const))
     return {"pas::AddrOf(" + expr(x).text + ")"};
+  if (const auto *d = ast::As<ast::DerefExpr>(&x)) // @p^ is p (nil stays nil)
+    return expr(*d->operand);
   return {"&" + sub(x, kUnary), kUnary};
 }
 

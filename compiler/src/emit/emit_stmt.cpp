@@ -105,6 +105,7 @@ void Emitter::stmt(const ast::Stmt &s) {
     const auto &r = ast::Cast<ast::RepeatStmt>(s);
     breakables_.push_back(Breakable{true, ++nextLoopId_, false});
     w_.open("do");
+    pollInLoop();
     stmts(r.stmts);
     if (r.until_loc.IsValid())
       w_.setSourceLine(lineOf(r.until_loc));
@@ -276,6 +277,7 @@ void Emitter::assign(const ast::AssignStmt &s) {
 void Emitter::loopBody(const std::string &head, const ast::Stmt &body) {
   breakables_.push_back(Breakable{true, ++nextLoopId_, false});
   w_.open(head);
+  pollInLoop();
   nested(body);
   w_.close();
   const Breakable b = breakables_.back();
@@ -312,10 +314,10 @@ void Emitter::callStmt(const ast::Expr &call) {
     const auto *c = ast::As<ast::CallExpr>(&call);
     const ast::Expr &p = *c->args[0];
     const Type *pt = p_.info(p).type;
-    if (info.builtin->id == Builtin::New)
-      w_.line(expr(p).text + " = new " + cppType(pt->base) + "{};");
-    else
-      w_.line("delete " + expr(p).text + ";");
+    // pas::New: heap overflow is error 203 at this line; pas::Dispose(nil) is error 204
+    (void)pt;
+    w_.line(std::string(info.builtin->id == Builtin::New ? "pas::New(" : "pas::Dispose(") +
+            expr(p).text + ");");
     return;
   }
   if (info.ref == RefKind::BuiltinCall && info.builtin && info.builtin->id == Builtin::Continue) {

@@ -115,7 +115,8 @@ private:
   CppExpr constant(const sema::ConstValue &v, const sema::Type *t);
   std::string argument(const ast::Expr &e, const sema::Param *p);
   bool rangeChecksAt(SourceLoc loc) const { return switchAt(loc, "R"); }
-  bool switchAt(SourceLoc loc, const char *letter) const; // {$X+} in force at loc
+  // {$X+} in force at loc (byDefault: the switch's state without a directive)
+  bool switchAt(SourceLoc loc, const char *letter, bool byDefault = false) const;
   bool isStringObject(const ast::Expr &e) const; // C++ type is a pas::String
 
   // ---- emit_object.cpp
@@ -130,6 +131,17 @@ private:
   bool rootedInConst(const ast::Expr &e) const;
   std::string objectInitializer(const ast::RecordInit &init, const sema::Type *obj);
   std::string constructorArgs(const ast::Expr &second, const sema::Routine &r);
+
+  // ---- emit_dosmachine.cpp: absolute, Mem/Port, Seg/Ofs/Ptr, interrupt procedures, guards
+  const sema::AbsoluteAt *absoluteOf(const sema::Symbol &s) const;
+  std::string variableRef(const sema::Symbol &s) const; // a use of a variable (absolute: X())
+  bool emitAbsoluteVar(const std::vector<sema::Symbol *> &syms, DeclMode mode);
+  CppExpr machineIndex(const ast::IndexExpr &e, const sema::BuiltinInfo &b);
+  CppExpr machineBuiltin(const sema::BuiltinInfo &b, const std::vector<ast::ExprPtr> *args);
+  bool segOfsSpecialForm(const sema::BuiltinInfo &b, const ast::Expr &arg, CppExpr &out);
+  std::string interruptParams() const;
+  void routinePrologue(const ast::RoutineDecl &d, const sema::Routine &r);
+  void pollInLoop();
 
   // ---- types
   std::string cppType(const sema::Type *t) const;

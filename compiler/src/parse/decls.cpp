@@ -203,18 +203,12 @@ void Parser::ParseVarSection(std::vector<ast::DeclPtr> &decls) {
       d->type = ParseType();
     else
       d->type = Make<ast::ErrorType>(Loc());
+    // absolute-clause = "absolute" ( constant ":" constant | variable-identifier )
     if (AtIdent("absolute")) {
-      Report(Loc(), DiagId::not_supported, "'absolute' (a variable at a fixed address)");
       Consume();
       d->absolute = ParseExpr();
-      if (Accept(TokenKind::Colon)) {
-        auto offset = ParseExpr();
-        auto pair = Make<ast::BinaryExpr>(d->absolute->loc);
-        pair->op = ast::BinaryOp::Add; // segment:offset, kept only to be reported
-        pair->lhs = std::move(d->absolute);
-        pair->rhs = std::move(offset);
-        d->absolute = std::move(pair);
-      }
+      if (Accept(TokenKind::Colon))
+        d->absolute_offset = ParseExpr();
     }
     if (At(TokenKind::Equal)) {
       // `var x: integer = 5;` is Delphi, not TP: TP spells it as a typed constant.
@@ -393,8 +387,7 @@ void Parser::ParseRoutineDirectives(ast::RoutineHeading &h, bool in_object) {
       Report(loc, DiagId::not_supported, "an 'assembler' routine (inline assembler)");
       Consume();
     } else if (AtIdent("interrupt")) {
-      d.interrupt = true;
-      Report(loc, DiagId::not_supported, "an 'interrupt' procedure");
+      d.interrupt = true; // sema checks the heading (interrupt procedures are the DOS machine's)
       Consume();
     } else if (At(TokenKind::KwInline)) {
       d.inline_ = true;

@@ -301,7 +301,8 @@ ast::ExprPtr Parser::ParseDesignator() {
   return ParseSelectors(std::move(base));
 }
 
-// selector = "." ident | "[" expression { "," expression } "]" | "^" | "(" args ")"
+// selector = "." ident | "[" expression [":" expression] { "," expression } "]" | "^"
+//          | "(" args ")"          (the ":" form is Mem[segment:offset])
 ast::ExprPtr Parser::ParseSelectors(ast::ExprPtr base) {
   while (true) {
     SourceLoc loc = base->loc;
@@ -317,12 +318,9 @@ ast::ExprPtr Parser::ParseSelectors(ast::ExprPtr base) {
       e->base = std::move(base);
       do {
         e->indices.push_back(ParseExpr());
-        if (At(TokenKind::Colon)) {
-          // Mem[seg:ofs], MemW[...], MemL[...]: real-mode memory, meaningless here.
-          Report(Loc(), DiagId::not_supported, "direct memory access ('Mem[segment:offset]')");
-          Consume();
-          ParseExpr();
-        }
+        // Mem[seg:ofs], MemW[...], MemL[...]: sema checks that the base is one of them
+        if (!e->offset && Accept(TokenKind::Colon))
+          e->offset = ParseExpr();
       } while (Accept(TokenKind::Comma));
       Expect(TokenKind::RBracket);
       base = std::move(e);

@@ -4,6 +4,7 @@ add_library(roopc_sema STATIC
   builtins.cpp
   check.cpp
   check_call.cpp
+  check_dosmachine.cpp
   check_expr.cpp
   check_object.cpp
   check_stmt.cpp

@@ -291,6 +291,7 @@ BuiltinCheck CheckBuiltinCall(const BuiltinInfo &info, std::span<const Type *con
   case BuiltinShape::SizeOfShape:
   case BuiltinShape::AddrShape:
   case BuiltinShape::Unsupported:
+  case BuiltinShape::MachineShape:
     return Ok(types.error()); // computed by the checker, which sees type names
   case BuiltinShape::GetMemShape:
     if (!IsError(args[0]) && args[0]->kind != TypeKind::Pointer)

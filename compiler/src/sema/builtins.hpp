@@ -66,7 +66,8 @@ enum class BuiltinShape {
   StringArgProc,        // p(s: string)
   GetDirShape,          // GetDir(d: byte; var s: string)
   SetTextBufShape,      // SetTextBuf(var f: text; var buf [; size: word])
-  Unsupported,          // real-mode memory: "not supported"
+  Unsupported,          // Mark, Release: "not supported"
+  MachineShape,         // Mem, Port, Seg, Ofs, Ptr, CSeg...: the DOS machine (check_dosmachine.cpp)
 };
 
 struct BuiltinInfo {

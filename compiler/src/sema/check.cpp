@@ -373,13 +373,15 @@ void Checker::checkTypeDecl(const ast::TypeDecl &d) {
 
 void Checker::checkVarDecl(const ast::VarDecl &d) {
   const Type *t = d.type ? resolveType(*d.type) : types_.error();
-  if (d.absolute)
-    notSupported(d.absolute->loc, "'absolute'");
+  AbsoluteAt at;
+  const bool absolute = d.absolute && checkAbsolute(d, at); // check_dosmachine.cpp
   std::vector<Symbol *> syms;
   for (const ast::Ident &name : d.names) {
     Symbol *s = declare(Symbol::Kind::Variable, name);
     s->type = t;
     syms.push_back(s);
+    if (absolute)
+      out_.absolutes[s] = at;
   }
   out_.declared[d.id] = std::move(syms);
 }
@@ -512,6 +514,8 @@ void Checker::checkRoutineDecl(const ast::RoutineDecl &d) {
     }
   }
   out_.routines[d.id] = r;
+  if (h.directives.interrupt || r->interrupt)
+    checkInterruptHeading(d, r); // check_dosmachine.cpp
   if (!d.body)
     return;
   r->defined = true;

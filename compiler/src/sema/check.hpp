@@ -92,6 +92,13 @@ struct UsedUnitInfo {
   std::string header; // runtimeUnit: the runtime header that declares it ("roopl/units/crt.hpp")
 };
 
+// A variable declared `absolute` (check_dosmachine.cpp): over another variable (`variable`,
+// the checked expression naming it) or at a constant address of the PC's memory.
+struct AbsoluteAt {
+  const ast::Expr *variable = nullptr;
+  std::uint16_t segment = 0, offset = 0;
+};
+
 struct CheckedProgram {
   const ast::Module *module = nullptr;
   std::unique_ptr<TypeTable> types;
@@ -107,6 +114,10 @@ struct CheckedProgram {
   std::unordered_map<std::uint32_t, int> withFirstBinding; // WithStmt id -> first binding
   // Routines (by their body's RoutineDecl id) that contain a `goto` or label statement.
   std::vector<UsedUnitInfo> units;
+  // The DOS machine: `absolute` variables, and whether the module declares an interrupt
+  // procedure (its loops then poll for the timer).
+  std::unordered_map<const Symbol *, AbsoluteAt> absolutes;
+  bool hasInterruptProcedures = false;
   std::string unitName; // for a unit: its name as declared (the C++ namespace, lower case)
   // A built-in unit whose C++ is in the runtime library (crt, dos): the header to include
   // instead of translating it. Set by the driver.

@@ -143,6 +143,8 @@ bool Checker::procFieldCallee(const ast::FieldExpr &fe) {
 const Type *Checker::checkUserCall(const ast::Expr &callee, Routine *r,
                                    const std::vector<ast::ExprPtr> *args, ExprInfo &info) {
   noteCall(r);
+  if (r->interrupt)
+    diags_.Report(callee.loc, DiagId::interrupt_called, r->name);
   const std::size_t n = args ? args->size() : 0;
   if (n != r->params.size()) {
     const std::size_t want = r->params.size();
@@ -240,6 +242,8 @@ const Type *Checker::checkBuiltinCall(const ast::Expr &callee, const BuiltinInfo
     return checkSystemBuiltin(callee, b, args, info);
   if (b.shape == BuiltinShape::TypeOfShape)
     return checkTypeOf(callee, args, info);
+  if (b.shape == BuiltinShape::MachineShape)
+    return checkMachineBuiltin(callee, b, args, info);
   if (b.shape == BuiltinShape::NewDispose && args) {
     bool handled = false;
     const Type *t = checkNewDispose(callee, b, *args, info, statement, handled);
@@ -290,7 +294,10 @@ const Type *Checker::checkBuiltinCall(const ast::Expr &callee, const BuiltinInfo
       const ExprInfo &ai = infoOf(a);
       argValues.push_back(ai.value ? &*ai.value : nullptr);
       if (BuiltinArgIsVar(b, static_cast<int>(i)) && !IsError(t) && !ai.assignable) {
-        diags_.Report(a.loc, DiagId::var_arg_not_variable, i + 1, b.name);
+        if (isPortElement(a))
+          diags_.Report(a.loc, DiagId::port_var_arg, ai.builtin->name);
+        else
+          diags_.Report(a.loc, DiagId::var_arg_not_variable, i + 1, b.name);
       }
     }
   }

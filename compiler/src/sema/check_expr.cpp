@@ -573,6 +573,12 @@ const Type *Checker::checkField(const ast::FieldExpr &e, ExprInfo &info) {
 }
 
 const Type *Checker::checkIndex(const ast::IndexExpr &e, ExprInfo &info) {
+  if (const BuiltinInfo *machine = machineArrayOf(*e.base)) // Mem[seg:ofs], Port[p]
+    return checkMachineIndex(e, *machine, info);
+  if (e.offset) {
+    diags_.Report(e.offset->loc, DiagId::segment_offset_outside_mem);
+    checkExpr(*e.offset);
+  }
   const Type *cur = checkExpr(*e.base);
   // the TVarRecs of an array of const are the caller's, read only (pas::ConstArgs)
   const bool assignable = infoOf(*e.base).assignable && !(cur && cur->arrayOfConst);

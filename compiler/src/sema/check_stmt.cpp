@@ -122,7 +122,7 @@ void Checker::checkAssign(const ast::AssignStmt &s) {
     target = checkExpr(*s.target);
     noProcCall_ = savedNoCall;
     const ExprInfo &ti = infoOf(*s.target);
-    if (!IsError(target) && !ti.assignable) {
+    if (!IsError(target) && !ti.assignable && !isPortElement(*s.target)) {
       diags_.Report(s.target->loc, DiagId::not_assignable_expr);
       checkExpr(*s.value);
       return;

@@ -172,12 +172,17 @@ void Checker::checkArgument(const ast::Expr &a, const Param &p, std::size_t i,
     // untyped var/const parameter: any variable (const: any variable or typed constant)
     const ExprInfo &ai = infoOf(a);
     if (!IsError(at) && !ai.assignable && ai.ref != RefKind::Parameter)
-      diags_.Report(a.loc, DiagId::var_arg_not_variable, i + 1, routineName);
+      diags_.Report(a.loc, isPortElement(a) ? DiagId::port_var_arg : DiagId::var_arg_not_variable,
+                    isPortElement(a) ? std::string(ai.builtin->name) : std::to_string(i + 1),
+                    routineName);
     return;
   }
   if (p.mode == Param::Mode::Var) {
     if (!infoOf(a).assignable) {
-      diags_.Report(a.loc, DiagId::var_arg_not_variable, i + 1, routineName);
+      if (isPortElement(a))
+        diags_.Report(a.loc, DiagId::port_var_arg, infoOf(a).builtin->name);
+      else
+        diags_.Report(a.loc, DiagId::var_arg_not_variable, i + 1, routineName);
       return;
     }
     if (p.type->kind == TypeKind::Array && p.type->openArray) {

@@ -174,6 +174,17 @@ private:
   // A parameterless function's procedural value used as a value: called (TP's rule).
   void callIfParameterless(const ast::Expr &e);
 
+  // ---- check_dosmachine.cpp: absolute, Mem/Port, Seg/Ofs/Ptr..., interrupt procedures
+  bool checkAbsolute(const ast::VarDecl &d, AbsoluteAt &at);
+  const BuiltinInfo *machineArrayOf(const ast::Expr &base); // Mem, MemW, MemL, Port, PortW
+  bool isPortElement(const ast::Expr &e);
+  const Type *checkMachineIndex(const ast::IndexExpr &e, const BuiltinInfo &b, ExprInfo &info);
+  const Type *checkMachineBuiltin(const ast::Expr &callee, const BuiltinInfo &b,
+                                  const std::vector<ast::ExprPtr> *args, ExprInfo &info);
+  bool segOfsSpecialForm(const BuiltinInfo &b, const ast::Expr &arg, ExprInfo &info,
+                         const Type *&result);
+  void checkInterruptHeading(const ast::RoutineDecl &d, Routine *r);
+
   // ---- helpers
   ExprInfo &infoOf(const ast::Node &n);
   void notSupported(SourceLoc loc, const std::string &what);

@@ -54,6 +54,8 @@ struct Routine {
   bool external = false;
   std::string externalNs;
   std::string externalName;
+  // `procedure P; interrupt;` (check_dosmachine.cpp): its parameters are register names.
+  bool interrupt = false;
   // Methods: the object type and the method; `Self` inside the body.
   const Type *objectType = nullptr;
   const Method *method = nullptr;

@@ -110,6 +110,7 @@ void init_guard(void *stack_top) {
 }
 
 void set_program_file(const char *file) { program_file = file ? file : ""; }
+Loc program_loc() { return Loc{program_file, 0}; }
 
 [[noreturn]] void stop(int status, const std::string &message) {
   if (stopping)

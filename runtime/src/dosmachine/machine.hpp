@@ -25,7 +25,7 @@ inline constexpr std::uint32_t kMemorySize = 0x110000;
 
 // Segments the machine uses.
 inline constexpr std::uint16_t kBiosDataSeg = 0x0040;
-inline constexpr std::uint16_t kEnvSeg = 0x0E00;    // the program's environment block
+inline constexpr std::uint16_t kEnvSeg = 0x0600;    // the program's environment block (32 KB)
 inline constexpr std::uint16_t kPspSeg = 0x0F00;    // PrefixSeg: the program segment prefix
 inline constexpr std::uint16_t kCodeSeg = 0x0F10;   // CSeg: code addresses (see segments.cpp)
 inline constexpr std::uint16_t kMonoSeg = 0xB000;
@@ -187,6 +187,7 @@ void *buffer(std::uint16_t seg, std::uint16_t ofs, std::uint32_t size, Loc loc);
 void init_guard(void *stack_top);
 /// The program's main source file, for the errors whose line is not known.
 void set_program_file(const char *file);
+Loc program_loc();
 
 /// Stops the program with an exit status and a message on standard error (not a TP run-time
 /// error): flushes and closes the output files first.

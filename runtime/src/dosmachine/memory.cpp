@@ -2,7 +2,7 @@
 // regions are modelled (the rest is inaccessible: its pages are mapped with no access, and
 // Mem or `absolute` there is run-time error 216):
 //   00000-005FF  interrupt vectors, BIOS data area, DOS's communication area
-//   0E000-0EFFF  the program's environment block (segment 0E00h)
+//   06000-0DFFF  the program's environment block (segment 0600h, 32 KB as DOS's at most)
 //   0F000-0F0FF  the program segment prefix (PrefixSeg = 0F00h)
 //   B0000-B7FFF  the monochrome text screen;  B8000-BFFFF  the colour text screen
 //   F0000-FFFFF  the ROM BIOS (its date and model byte)
@@ -33,7 +33,7 @@ constexpr Region kRegions[] = {
     {0x00000, 0x00400, "the interrupt vector table"},
     {0x00400, 0x00500, "the BIOS data area"},
     {0x00500, 0x00600, "DOS's communication area"},
-    {0x0E000, 0x0F000, "the environment block"},
+    {0x06000, 0x0E000, "the environment block"},
     {0x0F000, 0x0F100, "the program segment prefix"},
     {0xB0000, 0xB8000, "the monochrome text screen"},
     {0xB8000, 0xC0000, "the colour text screen"},
@@ -161,12 +161,12 @@ void poke32(std::uint32_t a, std::uint32_t v) {
 void fill_program_areas(int argc, char **argv) {
   std::uint8_t *m = memory();
   // The environment block: VAR=VALUE strings, an empty one, a word 1 and the program's path.
-  std::uint32_t env = kEnvSeg * 16u, end = env + 0x1000;
+  std::uint32_t env = kEnvSeg * 16u, end = env + 0x8000;
   std::uint32_t at = env;
   for (char **e = environ; e && *e; ++e) {
     std::size_t n = std::strlen(*e);
     if (at + n + 1 >= end - 80)
-      break; // DOS's environment was at most 32 KB; here 4 KB, the rest is left out
+      break; // DOS's environment was at most 32 KB: the rest is left out
     std::memcpy(m + at, *e, n + 1);
     at += static_cast<std::uint32_t>(n + 1);
   }

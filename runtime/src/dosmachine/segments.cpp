@@ -128,7 +128,7 @@ std::uint32_t seg_ofs_of(const void *p) {
       return pair(0, linear);
     if (linear >= kPspSeg * 16u && linear < kPspSeg * 16u + 0x100)
       return pair(kPspSeg, linear - kPspSeg * 16u);
-    if (linear >= kEnvSeg * 16u && linear < kEnvSeg * 16u + 0x1000)
+    if (linear >= kEnvSeg * 16u && linear < kEnvSeg * 16u + 0x8000)
       return pair(kEnvSeg, linear - kEnvSeg * 16u);
     if (linear >= 0x100000)
       return pair(0xFFFF, linear - 0xFFFF0);

@@ -20,7 +20,13 @@ extern "C" void OnSigint(int) {
     target->Raise();
     return;
   }
-  // Nobody to stop the arm (no link yet): Ctrl-C does what it would have done.
+  // Nobody to stop the arm (no link yet): Ctrl-C does what it would have done, which for a
+  // Pascal program is the runtime's handler (int $1B/$23, runtime/src/dosmachine/clock.cpp).
+  if (!(previous_action.sa_flags & SA_SIGINFO) && previous_action.sa_handler != SIG_DFL &&
+      previous_action.sa_handler != SIG_IGN && previous_action.sa_handler != nullptr) {
+    previous_action.sa_handler(SIGINT);
+    return;
+  }
   signal(SIGINT, SIG_DFL);
   raise(SIGINT);
 }

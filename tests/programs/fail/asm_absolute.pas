@@ -1,12 +1,12 @@
-{ error-at: 5, 10 }
+{ error-at: 10 }
 program AsmAbsolute;
 var
   Counter: integer;
-  Alias: integer absolute Counter;
+  Alias: integer absolute Counter;  { an overlay: accepted }
 
 begin
   Counter := 1;
-  Writeln(Counter);
+  Writeln(Alias);
   asm
     mov ax, 1
   end;

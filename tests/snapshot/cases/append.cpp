@@ -13,14 +13,16 @@ pas::String<8> s8{};
 pas::integer i{};
 #line 11 "append.pas"
 pas::string Next() {
+  pas::StackCheck();
   pas::string Next_result{};
+#line 13 "append.pas"
   Next_result = 'n';
   return Next_result;
 }
 
 #line 16 "append.pas"
 void Add(pas::string &d, const pas::string &x) {
-#line 18 "append.pas"
+  pas::StackCheck();
   pas::AppendTo(d, x, ',');
 }
 

@@ -209,10 +209,11 @@ TEST(Routines, UnsupportedDirectivesAreReported) {
   Parsed p("program p;\nprocedure I; interrupt;\nbegin end;\n"
            "procedure M; inline($90/$90);\nprocedure A; assembler;\nasm\n  mov ax, 1\nend;\n"
            "var x: integer absolute $40:$17;\nbegin end.");
-  EXPECT_EQ(p.Diags(), "2:14: an 'interrupt' procedure is not supported\n"
-                       "4:14: an 'inline' routine (machine code) is not supported\n"
-                       "5:14: an 'assembler' routine (inline assembler) is not supported\n"
-                       "9:16: 'absolute' (a variable at a fixed address) is not supported\n");
+  EXPECT_EQ(p.Diags(), "4:14: an 'inline' routine (machine code) is not supported\n"
+                       "5:14: an 'assembler' routine (inline assembler) is not supported\n");
+  const auto &i = ast::Cast<ast::RoutineDecl>(*p.module->block.decls[0]);
+  EXPECT_TRUE(i.heading.directives.interrupt);
+  EXPECT_EQ(p.Decl(3), "(VarDecl x (NamedType integer) (absolute (IntLiteral 64) : (IntLiteral 23)))");
   const auto &a = ast::Cast<ast::RoutineDecl>(*p.module->block.decls[2]);
   ASSERT_NE(a.body, nullptr);
   ASSERT_NE(a.body->asm_body, nullptr);

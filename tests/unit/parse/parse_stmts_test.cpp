@@ -107,12 +107,12 @@ TEST(Statements, AsmAndInlineAreNodesWithDiagnostics) {
   EXPECT_EQ(p.Stmt(2), "(AssignStmt (NameExpr x) (IntLiteral 1))");
 }
 
-TEST(Statements, MemSegmentOffsetIsNotSupported) {
+// Mem[segment:offset]: the index is the segment, `offset` the offset (sema checks the base)
+TEST(Statements, MemSegmentOffset) {
   Parsed p("program p;\nbegin\n  Mem[$B800:0] := 65;\n  x := MemW[$40:$17]\nend.");
-  EXPECT_EQ(p.Diags(), "3:12: direct memory access ('Mem[segment:offset]') is not supported\n"
-                       "4:16: direct memory access ('Mem[segment:offset]') is not supported\n");
-  EXPECT_EQ(p.Stmt(0), "(AssignStmt (IndexExpr (NameExpr Mem) (IntLiteral 47104)) (IntLiteral "
-                       "65))");
+  EXPECT_EQ(p.Diags(), "");
+  EXPECT_EQ(p.Stmt(0), "(AssignStmt (IndexExpr (NameExpr Mem) (IntLiteral 47104) : (IntLiteral 0)) "
+                       "(IntLiteral 65))");
 }
 
 TEST(Statements, LocationsAreTheFirstToken) {

@@ -36,16 +36,25 @@ constexpr T Swap(T x) {
 
 namespace detail {
 void *get_mem(long long size, Loc loc);
-void free_mem(void *p);
+void free_mem(void *p, Loc loc);
+/// While a New runs: the line its heap overflow (run-time error 203) is reported at.
+struct HeapSite {
+  explicit HeapSite(Loc loc);
+  ~HeapSite();
+  HeapSite(const HeapSite &) = delete;
+  HeapSite &operator=(const HeapSite &) = delete;
+};
+[[noreturn]] void invalid_pointer(Loc loc);
 } // namespace detail
 
 /// GetMem(p, size): p points to `size` fresh bytes (zeroed); out of memory is error 203.
 template <class P> void GetMem(P *&p, long long size, Loc loc = Loc::current()) {
   p = static_cast<P *>(detail::get_mem(size, loc));
 }
-/// FreeMem(p, size): releases a GetMem block (size is TP's; the C++ heap does not need it).
-template <class P> void FreeMem(P *&p, long long /*size*/ = 0) {
-  detail::free_mem(p);
+/// FreeMem(p, size): releases a GetMem block (size is TP's; the C++ heap does not need it);
+/// nil is run-time error 204 (invalid pointer operation).
+template <class P> void FreeMem(P *&p, long long /*size*/ = 0, Loc loc = Loc::current()) {
+  detail::free_mem(p, loc);
 }
 
 longint MemAvail();
@@ -53,9 +62,17 @@ longint MaxAvail();
 
 template <class P> constexpr bool Assigned(P *p) { return p != nullptr; }
 
-/// New(p) and Dispose(p) for typed pointers; New(p, Init(a)) is `pas::New(p); p->Init(a);`.
+/// New(p) and Dispose(p) for typed pointers: a heap overflow is run-time error 203 and
+/// Dispose(nil) run-time error 204 (invalid pointer operation), at the caller's line.
 /// Dispose leaves p as it was (dangling), as TP does.
-template <class T> void New(T *&p) { p = new T{}; }
-template <class T> void Dispose(T *&p) { delete p; }
+template <class T> void New(T *&p, Loc loc = Loc::current()) {
+  detail::HeapSite site(loc);
+  p = new T{};
+}
+template <class T> void Dispose(T *&p, Loc loc = Loc::current()) {
+  if (!p)
+    detail::invalid_pointer(loc);
+  delete p;
+}
 
 } // namespace pas

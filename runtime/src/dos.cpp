@@ -61,17 +61,7 @@ pas::longint dos_time(std::time_t when) {
 }
 
 pas::byte attributes(const std::string &path, const struct stat &st) {
-  pas::byte a = 0;
-  if (S_ISDIR(st.st_mode))
-    a |= Directory;
-  else
-    a |= Archive;
-  if (access(path.c_str(), W_OK) != 0)
-    a |= ReadOnly;
-  std::string base = fs::path(path).filename().string();
-  if (!base.empty() && base[0] == '.' && base != "." && base != "..")
-    a |= Hidden;
-  return a;
+  return pas::pc::drives::attributes(path, st); // the same as FindFirst's
 }
 
 struct Found {

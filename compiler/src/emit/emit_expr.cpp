@@ -560,6 +560,9 @@ CppExpr Emitter::builtinCall(const BuiltinInfo &b, const std::vector<ast::ExprPt
       s += ", " + arg(i);
     return {s + ")"};
   }
+  case BuiltinShape::StringArgProc: // ChDir, MkDir, RmDir: under {$I-} the error waits for IOResult
+    return {std::string(b.cppName) + "(" + arg(0) +
+            (ioChecksAt(callLoc_) ? std::string() : std::string(", pas::NoDirCheck()")) + ")"};
   case BuiltinShape::AssignProc:
     if (b.id == Builtin::Rename)
       return {"pas::Rename(" + fileArg(arg(0)) + ", " + arg(1) + ")"};

@@ -94,6 +94,8 @@ bool SameType(const Type *a, const Type *b) {
     return a->openArray && b->openArray && SameType(a->base, b->base);
   case TypeKind::File:
     return a->base && b->base && SameType(a->base, b->base);
+  case TypeKind::Pointer:
+    return !a->base && !b->base; // System's Pointer, whichever unit's table holds it
   default:
     return false;
   }

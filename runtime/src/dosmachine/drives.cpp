@@ -323,8 +323,8 @@ std::uint8_t attributes(const std::string &host_path, const struct stat &st) {
     a |= 0x10;
   else
     a |= 0x20;
-  if (::access(host_path.c_str(), W_OK) != 0)
-    a |= 0x01;
+  if ((st.st_mode & S_IWUSR) == 0)
+    a |= 0x01; // DOS's read-only flag is the owner's missing write permission
   auto slash = host_path.rfind('/');
   std::string base = slash == std::string::npos ? host_path : host_path.substr(slash + 1);
   if (!base.empty() && base[0] == '.' && base != "." && base != "..")

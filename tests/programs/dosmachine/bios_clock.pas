@@ -16,7 +16,7 @@ var
   Start, T, Elapsed: Longint;
   H, M, S, S100: Word;
   Secs, DosSecs, Diff: Longint;
-  Waits: Integer;
+  Waits: Longint;
 
 function TwoDigits(N: Longint): string;
 var

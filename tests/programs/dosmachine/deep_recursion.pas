@@ -1,6 +1,6 @@
 { fpc: differs - TP's message for the stack overflow; FPC prints an address and a backtrace }
 { Unbounded recursion (the base case was forgotten) ends in run-time error 202, stack overflow,
-  as TP's {$S+} stack check (its default) reports it at the routine's entry; the lines written
+  as TP's stack check (S+, its default) reports it at the routine's entry; the lines written
   before, also the partial one, are kept. }
 program DeepRecursion;
 

@@ -3,25 +3,20 @@
   Dos unit's FindFirst: it makes a folder of its own with MkDir, files in it by handle (int $21
   function $3C create, $40 write, $3E close), then lists it with functions $1A (set the disk
   transfer area to a record of its own), $4E and $4F (find first and next), printing names,
-  sizes, attributes and whether the dates are this year's. It also asks DOS its version ($30),
+  sizes, attributes and whether the dates are this year's. The disk transfer area is a byte
+  array, its fields taken out by offset, as many programs did. It also asks DOS its version ($30),
   the current drive ($19) and directory ($47), the free space ($36), reads a file back by
   handle ($3D, $42, $3F), changes an attribute ($43), and deletes what it made ($41, RmDir). }
 program MsDosDirList;
 
 uses Dos;
 
-type
-  TDta = record
-    Reserved: array[0..20] of Byte;
-    Attr: Byte;
-    Time, Date: Word;
-    Size: Longint;
-    Name: array[0..12] of Char;
-  end;
+const
+  DtaAttr = 21; DtaTime = 22; DtaDate = 24; DtaSize = 26; DtaName = 30;
 
 var
   R: Registers;
-  Dta: TDta;
+  Dta: array[0..42] of Byte;
   Spec, Path: string;
   Buffer: array[0..63] of Char;
   Handle: Word;
@@ -73,19 +68,24 @@ begin
   Check('close');
 end;
 
-function DtaName: string;
+function WordAt(Ofs: Integer): Word;
+begin
+  WordAt := Dta[Ofs] + Word(Dta[Ofs + 1]) shl 8;
+end;
+
+function FoundName: string;
 var
   S: string;
   K: Integer;
 begin
   S := '';
-  K := 0;
-  while (K <= 12) and (Dta.Name[K] <> #0) do
+  K := DtaName;
+  while (K <= 42) and (Dta[K] <> 0) do
   begin
-    S := S + Dta.Name[K];
+    S := S + Chr(Dta[K]);
     Inc(K);
   end;
-  DtaName := S;
+  FoundName := S;
 end;
 
 function AttrText(A: Byte): string;
@@ -151,8 +151,8 @@ begin
   while R.Flags and FCarry = 0 do
   begin
     Inc(Count);
-    Writeln(DtaName: 13, Dta.Size: 6, ' ', AttrText(Dta.Attr), ' this year: ',
-      Dta.Date shr 9 + 1980 = Year);
+    Writeln(FoundName: 13, WordAt(DtaSize) + Longint(WordAt(DtaSize + 2)) shl 16: 6, ' ',
+      AttrText(Dta[DtaAttr]), ' this year: ', WordAt(DtaDate) shr 9 + 1980 = Year);
     R.AH := $4F;
     MsDos(R);
   end;

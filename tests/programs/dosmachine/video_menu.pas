@@ -3,8 +3,9 @@
   video memory through `absolute $B800:0`, the items written with Crt (GotoXY, Write,
   TextAttr), the bar that marks the chosen item made by rewriting the attribute bytes in
   video memory, and the item under the bar read back from the screen: the characters Crt
-  wrote. At the end the screen's rows are printed after `Assign(Output, ''); Rewrite(Output)`
-  gives the standard output back to DOS (the text Crt wrote reaches a redirected standard
+  wrote. The screen's rows are copied out first (what the program prints lands on the same
+  screen and scrolls it), then printed after `Assign(Output, ''); Rewrite(Output)` gives the
+  standard output back to DOS (the text Crt wrote reaches a redirected standard
   output here too, so the first line of the expected output, the items as one line, is this
   runtime's and not TP's, which showed them on the screen only: runtime/README.md). }
 program VideoMenu;
@@ -27,6 +28,9 @@ const
 var
   Screen: TScreen absolute $B800:$0000;
   I, Chosen: Integer;
+  Rows: array[0..5] of string[40];
+  Under: string;
+  Corner, CornerAttr, TextAt1, TextAt2, TextAttrAt, CurX, CurY, BiosX, BiosY: Byte;
 
 procedure PutChar(X, Y: Integer; C: Char; A: Byte);
 begin
@@ -81,7 +85,7 @@ begin
   ItemUnderBar := S;
 end;
 
-procedure DumpRow(Y: Integer);
+function RowText(Y: Integer): string;
 var
   X: Integer;
   Line: string;
@@ -95,7 +99,7 @@ begin
     else
       Line := Line + Screen[Y, X].Ch;
     end;
-  Writeln(Y: 2, ' ', Line);
+  RowText := Line;
 end;
 
 begin
@@ -111,14 +115,26 @@ begin
   Chosen := 3;
   MarkBar(Chosen, Bar);
   GotoXY(1, 20);
+  { read everything back before printing moves the screen }
+  Under := ItemUnderBar;
+  Corner := Ord(Screen[Top, Left].Ch);
+  CornerAttr := Screen[Top, Left].Attr;
+  TextAt1 := Ord(Screen[Top + 1, Left + 2].Ch);
+  TextAt2 := Ord(Screen[Top + 1, Left + 3].Ch);
+  TextAttrAt := Screen[Top + 1, Left + 2].Attr;
+  CurX := WhereX;
+  CurY := WhereY;
+  BiosX := Mem[$40:$50] + 1;
+  BiosY := Mem[$40:$51] + 1;
+  for I := 0 to 5 do
+    Rows[I] := RowText(Top + I);
   Assign(Output, '');
   Rewrite(Output);
   Writeln;
-  Writeln('under the bar: ', ItemUnderBar);
-  Writeln('frame corner: ', Ord(Screen[Top, Left].Ch), ' in attribute ', Screen[Top, Left].Attr);
-  Writeln('Crt''s text: "', Screen[Top + 1, Left + 2].Ch, Screen[Top + 1, Left + 3].Ch,
-    '" in attribute ', Screen[Top + 1, Left + 2].Attr);
-  Writeln('cursor: ', WhereX, ',', WhereY, ' = BIOS ', Mem[$40:$50] + 1, ',', Mem[$40:$51] + 1);
-  for I := Top to Top + 5 do
-    DumpRow(I);
+  Writeln('under the bar: ', Under);
+  Writeln('frame corner: ', Corner, ' in attribute ', CornerAttr);
+  Writeln('Crt''s text: "', Chr(TextAt1), Chr(TextAt2), '" in attribute ', TextAttrAt);
+  Writeln('cursor: ', CurX, ',', CurY, ' = BIOS ', BiosX, ',', BiosY);
+  for I := 0 to 5 do
+    Writeln(Top + I: 2, ' ', Rows[I]);
 end.

@@ -98,8 +98,10 @@ function(add_roopl_program target)
   endif()
   target_compile_features(${target} PRIVATE cxx_std_20)
   # Translated code follows Turbo Pascal, not C++ idiom: wrapping arithmetic is intended.
-  # -fno-optimize-sibling-calls: unbounded recursion ends in TP's error 202, never in a loop
-  target_compile_options(${target} PRIVATE -fwrapv -fno-strict-aliasing -fno-optimize-sibling-calls)
+  # -fno-optimize-sibling-calls: unbounded recursion ends in TP's error 202, never in a loop;
+  # -g1: line tables, so that a fault's run-time error names its Pascal line
+  target_compile_options(${target} PRIVATE -fwrapv -fno-strict-aliasing -fno-optimize-sibling-calls
+    -g1)
   # A Pascal routine may ignore a parameter (an overriding virtual method often does); that is
   # no defect of the translated program, so the C++ compiler is not asked to warn about it.
   set_source_files_properties("${out_cpp}" "${out_units}" PROPERTIES

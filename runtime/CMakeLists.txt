@@ -31,6 +31,19 @@ target_include_directories(roopl_rt PUBLIC
 target_compile_features(roopl_rt PUBLIC cxx_std_20)
 # TP's longint arithmetic wraps: every translated program linking the runtime gets -fwrapv.
 target_compile_options(roopl_rt PUBLIC -fwrapv -fno-strict-aliasing)
+# A run-time error found by a fault (a stack overflow: 202, a wild pointer: 216) names the
+# Pascal line from the program's line tables (roopc build compiles with -g1) through GCC's
+# libbacktrace (libgcc-12-dev, there with g++); without it the message names the file only.
+include(CheckCXXSourceCompiles)
+set(CMAKE_REQUIRED_LIBRARIES backtrace)
+check_cxx_source_compiles("#include <backtrace.h>
+int main() { return backtrace_create_state(nullptr, 0, nullptr, nullptr) != nullptr; }"
+  ROOPL_HAVE_BACKTRACE)
+unset(CMAKE_REQUIRED_LIBRARIES)
+if(ROOPL_HAVE_BACKTRACE)
+  target_compile_definitions(roopl_rt PRIVATE ROOPL_HAVE_BACKTRACE)
+  target_link_libraries(roopl_rt PUBLIC backtrace)
+endif()
 # A sanitizer build's runtime is instrumented: whoever links it (also from an install tree)
 # needs the sanitizers' run-time libraries.
 if(ROOPL_SANITIZE)

@@ -13,6 +13,10 @@ if(TARGET roopl_rt)
     ROOPC_BUILD_RUNTIME_INCLUDE="${PROJECT_SOURCE_DIR}/runtime/include"
     ROOPC_BUILD_RUNTIME_LIBRARY="$<TARGET_FILE:roopl_rt>")
   add_dependencies(roopc roopl_rt)
+  # the runtime names the line of a fault through libbacktrace: programs link it
+  if(ROOPL_HAVE_BACKTRACE)
+    target_compile_definitions(roopc PRIVATE ROOPC_RUNTIME_BACKTRACE)
+  endif()
 endif()
 # roopc of a sanitizer build (preset asan) links with an instrumented runtime, so it compiles
 # the programs it builds with the same sanitizers.

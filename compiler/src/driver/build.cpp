@@ -59,6 +59,14 @@ std::vector<std::string> CompileCommand(const BuildOptions &o, const RuntimePath
     cmd.push_back("-O0");
   } else {
     cmd.push_back("-O2");
+    // line tables only: a fault's run-time error (202, 216) names its Pascal line (the
+    // runtime reads them with libbacktrace); they cost no run time. The compiler's folder is
+    // recorded as ".", so the message names the file as #line does
+    cmd.push_back("-g1");
+    std::error_code ec;
+    const fs::path cwd = fs::current_path(ec);
+    if (!ec)
+      cmd.push_back("-fdebug-prefix-map=" + cwd.string() + "=.");
     // {$R-} indexing is asserted in debug builds only (docs/codegen.md), as with CMake's
     // release configurations: the asserts cost a third of the n-body benchmark's time
     cmd.push_back("-DNDEBUG");
@@ -85,6 +93,9 @@ std::vector<std::string> CompileCommand(const BuildOptions &o, const RuntimePath
   } else {
     cmd.push_back(rt.library);
   }
+#ifdef ROOPC_RUNTIME_BACKTRACE
+  cmd.push_back("-lbacktrace");
+#endif
   cmd.push_back("-lm");
   cmd.push_back("-o");
   cmd.push_back(exe);

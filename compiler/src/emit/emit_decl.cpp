@@ -893,7 +893,7 @@ void Emitter::emitRoutineBody(const ast::RoutineDecl &d, const Routine &r) {
   outerLoops.swap(breakables_);
   routineStack_.push_back(&r);
   ++level_;
-  routinePrologue(d, r); // the stack check, an interrupt procedure's registers
+  interruptPrologue(r); // an interrupt procedure's registers (emit_dosmachine.cpp)
   if (r.method && r.method->kind == Method::Kind::Constructor)
     w_.line("bool " + CppName(r.name) + "_result = true; // false after Fail");
   else if (r.result)

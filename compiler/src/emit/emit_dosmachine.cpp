@@ -7,8 +7,8 @@
 //   Seg(X), Ofs(X)  ->  pas::Seg(&X); Ptr(S, O) -> pas::Ptr(S, O); CSeg -> pas::CSeg()
 //   procedure Tick(AX: Word); interrupt  ->  void Tick(pas::InterruptFrame &intr_frame_),
 //       whose body starts `pas::word &AX = intr_frame_.AX;`
-// and the run-time guards: `pas::StackCheck();` at the entry of routines under {$S+},
-// `pas::Poll();` in the loops of a module with interrupt procedures.
+// and `pas::Poll();` in the loops of a module with interrupt procedures. (TP's stack check,
+// {$S+}, needs no code: the runtime reports the fault at the stack's end as error 202.)
 #include "emit/emitter.hpp"
 
 #include <cstdio>
@@ -112,13 +112,7 @@ CppExpr Emitter::machineBuiltin(const BuiltinInfo &b, const std::vector<ast::Exp
 
 std::string Emitter::interruptParams() const { return "pas::InterruptFrame &intr_frame_"; }
 
-void Emitter::routinePrologue(const ast::RoutineDecl &d, const Routine &r) {
-  // {$S+} (TP's default): the stack check at the routine's entry, error 202 at its `begin`
-  if (switchAt(d.heading.loc, "S", true)) {
-    if (d.body && d.body->body && d.body->body->loc.IsValid())
-      w_.setSourceLine(lineOf(d.body->body->loc));
-    w_.line("pas::StackCheck();");
-  }
+void Emitter::interruptPrologue(const Routine &r) {
   if (r.interrupt)
     for (const Param &p : r.params)
       for (const char *reg : {"Flags", "CS", "IP", "AX", "BX", "CX", "DX", "SI", "DI", "DS", "ES",

@@ -140,7 +140,7 @@ private:
   CppExpr machineBuiltin(const sema::BuiltinInfo &b, const std::vector<ast::ExprPtr> *args);
   bool segOfsSpecialForm(const sema::BuiltinInfo &b, const ast::Expr &arg, CppExpr &out);
   std::string interruptParams() const;
-  void routinePrologue(const ast::RoutineDecl &d, const sema::Routine &r);
+  void interruptPrologue(const sema::Routine &r);
   void pollInLoop();
 
   // ---- types

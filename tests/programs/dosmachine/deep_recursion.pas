@@ -1,7 +1,7 @@
 { fpc: differs - TP's message for the stack overflow; FPC prints an address and a backtrace }
 { Unbounded recursion (the base case was forgotten) ends in run-time error 202, stack overflow,
-  as TP's stack check (S+, its default) reports it at the routine's entry; the lines written
-  before, also the partial one, are kept. }
+  as TP's stack check (S+, its default) reported it, here at the heading of the routine that
+  ran out of stack; the lines written before, also the partial one, are kept. }
 program DeepRecursion;
 
 var

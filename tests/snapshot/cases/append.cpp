@@ -13,16 +13,14 @@ pas::String<8> s8{};
 pas::integer i{};
 #line 11 "append.pas"
 pas::string Next() {
-  pas::StackCheck();
   pas::string Next_result{};
-#line 13 "append.pas"
   Next_result = 'n';
   return Next_result;
 }
 
 #line 16 "append.pas"
 void Add(pas::string &d, const pas::string &x) {
-  pas::StackCheck();
+#line 18 "append.pas"
   pas::AppendTo(d, x, ',');
 }
 

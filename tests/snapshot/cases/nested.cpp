@@ -10,21 +10,16 @@ namespace nested {
 //   routines become std::function; function results go through F_result.
 #line 5 "nested.pas"
 pas::integer Outer(pas::integer n) {
-#line 39 "nested.pas"
-  pas::StackCheck();
   pas::integer Outer_result{};
-#line 7 "nested.pas"
   pas::integer total{};
 #line 9 "nested.pas"
   auto Add = [&](pas::integer x) -> void {
-    pas::StackCheck();
+#line 11 "nested.pas"
     total = total + x;
   };
 #line 14 "nested.pas"
   std::function<pas::integer(pas::integer)> Depth;
   Depth = [&](pas::integer k) -> pas::integer {
-#line 15 "nested.pas"
-    pas::StackCheck();
     pas::integer Depth_result{};
 #line 16 "nested.pas"
     if (k == 0) {
@@ -39,14 +34,14 @@ pas::integer Outer(pas::integer n) {
   std::function<void(pas::integer)> Pong;
 #line 25 "nested.pas"
   auto Ping = [&](pas::integer k) -> void {
-    pas::StackCheck();
+#line 27 "nested.pas"
     Add(k);
     if (k > 0)
       Pong(k - 1);
   };
 #line 32 "nested.pas"
   Pong = [&](pas::integer k) -> void {
-    pas::StackCheck();
+#line 34 "nested.pas"
     Add(-k);
     if (k > 0)
       Ping(k - 1);
@@ -65,8 +60,6 @@ pas::integer Outer(pas::integer n) {
 void Later(pas::string &s);
 #line 50 "nested.pas"
 void Caller() {
-#line 53 "nested.pas"
-  pas::StackCheck();
 #line 52 "nested.pas"
   pas::string s{};
 #line 54 "nested.pas"
@@ -76,7 +69,7 @@ void Caller() {
 }
 
 void Later(pas::string &s) {
-  pas::StackCheck();
+#line 61 "nested.pas"
   pas::AppendTo(s, '!');
 }
 

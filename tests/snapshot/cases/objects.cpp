@@ -57,9 +57,7 @@ struct TCube : TSquare {
 pas::integer Count{};
 #line 39 "objects.pas"
 bool TShape::Init(const pas::string &N) {
-  pas::StackCheck();
   bool Init_result = true; // false after Fail
-#line 41 "objects.pas"
   Name = N;
   pas::Inc(Count);
   Serial = Count;
@@ -68,28 +66,24 @@ bool TShape::Init(const pas::string &N) {
 
 #line 46 "objects.pas"
 pas::real TShape::Area() {
-  pas::StackCheck();
   pas::real Area_result{};
-#line 48 "objects.pas"
   Area_result = 0;
   return Area_result;
 }
 
 #line 51 "objects.pas"
 void TShape::Describe() {
-  pas::StackCheck();
+#line 53 "objects.pas"
   pas::Write(pas::Output, Name), pas::Write(pas::Output, " #"), pas::Write(pas::Output, Serial), pas::Write(pas::Output, ": "), pas::Writeln(pas::Output, pas::Fmt(Area(), 0, 2));
 }
 
 void TShape::Done() {
-  pas::StackCheck();
+#line 58 "objects.pas"
   pas::Dec(Count);
 }
 
 bool TRect::Init(const pas::string &N, pas::real AW, pas::real AH) {
-  pas::StackCheck();
   bool Init_result = true; // false after Fail
-#line 63 "objects.pas"
   TShape::Init(N);
   W = AW;
   H = AH;
@@ -98,40 +92,34 @@ bool TRect::Init(const pas::string &N, pas::real AW, pas::real AH) {
 
 #line 68 "objects.pas"
 pas::real TRect::Area() {
-  pas::StackCheck();
   pas::real Area_result{};
-#line 70 "objects.pas"
   Area_result = W * H;
   return Area_result;
 }
 
 #line 73 "objects.pas"
 void TRect::Describe(pas::integer Indent) {
-  pas::StackCheck();
+#line 75 "objects.pas"
   pas::Write(pas::Output, pas::Fmt("", Indent));
   TShape::Describe();
 }
 
 bool TSquare::Init(const pas::string &N, pas::real Side) {
-  pas::StackCheck();
   bool Init_result = true; // false after Fail
-#line 81 "objects.pas"
   TRect::Init(N, Side, Side);
   return Init_result;
 }
 
 #line 84 "objects.pas"
 pas::real TSquare::Area() {
-  pas::StackCheck();
   pas::real Area_result{};
-#line 86 "objects.pas"
   Area_result = TRect::Area();
   return Area_result;
 }
 
 #line 89 "objects.pas"
 void TCube::Done() {
-  pas::StackCheck();
+#line 91 "objects.pas"
   pas::Writeln(pas::Output, "cube ", this->Name, " goes");
   TShape::Done();
 }

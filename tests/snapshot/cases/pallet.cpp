@@ -47,10 +47,7 @@ pas::integer i{};
 #line 42 "pallet.pas"
 // Builds the name of part number n: 'P01' .. 'P12'.
 PartName PartLabel(pas::integer n) {
-#line 46 "pallet.pas"
-  pas::StackCheck();
   PartName PartLabel_result{};
-#line 45 "pallet.pas"
   PartName s{};
 #line 47 "pallet.pas"
   s = 'P';
@@ -65,8 +62,6 @@ PartName PartLabel(pas::integer n) {
 #line 55 "pallet.pas"
 // Fills the pallet row by row.
 void LayOut(PartList &list) {
-#line 59 "pallet.pas"
-  pas::StackCheck();
 #line 58 "pallet.pas"
   pas::integer r{}, c{}, n{};
 #line 60 "pallet.pas"
@@ -91,9 +86,7 @@ void LayOut(PartList &list) {
 #line 77 "pallet.pas"
 // Distance of a position from the shoulder axis, in the horizontal plane.
 pas::real Radius(const Position &p) {
-  pas::StackCheck();
   pas::real Radius_result{};
-#line 80 "pallet.pas"
   Radius_result = pas::Sqrt(pas::Sqr(p.x) + pas::Sqr(p.y));
   return Radius_result;
 }
@@ -101,10 +94,7 @@ pas::real Radius(const Position &p) {
 #line 83 "pallet.pas"
 // Elbow angle (degrees) for a point at distance d, by the law of cosines; -1 when out of reach.
 pas::real ElbowAngle(pas::real d) {
-#line 87 "pallet.pas"
-  pas::StackCheck();
   pas::real ElbowAngle_result{};
-#line 86 "pallet.pas"
   pas::real c{};
 #line 88 "pallet.pas"
   c = pas::Divide((pas::Sqr(d) - pas::Sqr(L1) - pas::Sqr(L2)), (2 * L1 * L2));
@@ -120,16 +110,12 @@ pas::real ElbowAngle(pas::real d) {
 #line 95 "pallet.pas"
 // Orders the slots by decreasing weight: heavy parts go first (a plain insertion sort).
 void PlanOrder(const PartList &list, Plan &p) {
-#line 106 "pallet.pas"
-  pas::StackCheck();
 #line 98 "pallet.pas"
   pas::integer i{}, j{};
   Slot key{};
 #line 101 "pallet.pas"
   auto Heavier = [&](Slot a, Slot b) -> bool {
-    pas::StackCheck();
     bool Heavier_result{};
-#line 103 "pallet.pas"
     Heavier_result = list[a].weight > list[b].weight;
     return Heavier_result;
   };
@@ -153,15 +139,12 @@ void PlanOrder(const PartList &list, Plan &p) {
 
 // Counts the motions one pick-and-place needs and returns how many there were.
 pas::integer Moves(MotionCount &n, bool straight) {
-#line 133 "pallet.pas"
-  pas::StackCheck();
   pas::integer Moves_result{};
-#line 125 "pallet.pas"
   pas::integer before{}, after{};
   Motion k{};
 #line 128 "pallet.pas"
   auto Count = [&](Motion what) -> void {
-    pas::StackCheck();
+#line 130 "pallet.pas"
     pas::Inc(n[what]);
   };
 #line 134 "pallet.pas"
@@ -190,9 +173,7 @@ pas::integer Moves(MotionCount &n, bool straight) {
 
 #line 150 "pallet.pas"
 pas::string MotionName(Motion k) {
-  pas::StackCheck();
   pas::string MotionName_result{};
-#line 152 "pallet.pas"
   switch (k) {
     case JointMove:
 #line 153 "pallet.pas"
@@ -219,8 +200,6 @@ pas::string MotionName(Motion k) {
 
 #line 160 "pallet.pas"
 void Report() {
-#line 164 "pallet.pas"
-  pas::StackCheck();
 #line 162 "pallet.pas"
   pas::integer i{}, steps{};
   pas::real d{}, e{};

@@ -5,9 +5,11 @@
 #include <roopl/units/dos.hpp>
 
 #include "dosmachine/drives.hpp"
+#include "dosmachine/machine.hpp"
 
 #include <gtest/gtest.h>
 
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -155,6 +157,40 @@ TEST(Interrupts, AHookedUserVectorRunsTheProcedure) {
       testing::ExitedWithCode(1), "int \\$60");
   EXPECT_EXIT(dos::SetIntVec(0x09, reinterpret_cast<void *>(&double_ax)),
               testing::ExitedWithCode(1), "int \\$09 cannot be hooked");
+}
+
+// Ctrl-C: int $1B and $23 at the next safe point; without a hooked procedure TP's Halt(255).
+int breaks = 0;
+void count_break(pas::InterruptFrame &) { ++breaks; }
+
+TEST(Interrupts, CtrlCReachesTheHookedVectorAtASafePoint) {
+  EXPECT_EXIT(
+      {
+        pas::pc::init_break();
+        dos::SetIntVec(0x23, reinterpret_cast<void *>(&count_break));
+        std::raise(SIGINT);
+        bool before = breaks == 0; // nothing happens until a safe point
+        pas::pc::safe_point();
+        std::_Exit(before && breaks == 1 ? 0 : 1);
+      },
+      testing::ExitedWithCode(0), "");
+  EXPECT_EXIT(
+      {
+        pas::pc::init_break();
+        std::raise(SIGINT);
+        pas::pc::safe_point();
+        std::_Exit(3);
+      },
+      testing::ExitedWithCode(255), "\\^C");
+  // a second Ctrl-C before any safe point ends the program at once
+  EXPECT_EXIT(
+      {
+        pas::pc::init_break();
+        std::raise(SIGINT);
+        std::raise(SIGINT);
+        std::_Exit(3);
+      },
+      testing::ExitedWithCode(255), "");
 }
 
 // The drives: a temporary tree with C: and D: mapped, and a file outside them both.

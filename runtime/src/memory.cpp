@@ -5,8 +5,9 @@
 // the C++ heap, bounded by ROOPL_HEAP bytes (K, M or G may follow the number; 256 MB when
 // unset): every allocation, New's (the global operator new) and GetMem's, is counted, MemAvail
 // and MaxAvail report what is left of the bound, and an allocation beyond it is run-time error
-// 203 (GetMem's at its line). So such a program ends as it did under DOS instead of filling the
-// machine's memory. Sanitizer builds leave operator new to the sanitizer (only GetMem counts).
+// 203 at the line of its New or GetMem. So such a program ends as it did under DOS instead of
+// filling the machine's memory. Sanitizer builds leave operator new to the sanitizer: there
+// pas::New and pas::Dispose count their blocks (count_new), as GetMem does.
 #include "dosmachine/machine.hpp"
 
 #include <roopl/rt/memory.hpp>
@@ -117,6 +118,14 @@ HeapSite::HeapSite(Loc loc) {
 HeapSite::~HeapSite() { heap_site = nullptr; }
 
 void invalid_pointer(Loc loc) { RunError(204, loc); }
+
+void count_new(void *p, Loc loc) {
+  if (!take(p)) {
+    ::operator delete(p);
+    heap_overflow(loc);
+  }
+}
+void count_dispose(void *p) { give(p); }
 
 } // namespace detail
 

@@ -3,6 +3,7 @@
 // "int $10 function $xx is not emulated".
 #include "machine.hpp"
 
+#include <cstdio>
 #include <ctime>
 
 namespace pas::pc {
@@ -30,12 +31,14 @@ void int10(Regs &r, Loc loc) {
   const std::uint8_t ah = hi(r.ax), al = lo(r.ax);
   switch (ah) {
   case 0x00: // set video mode
-    if (!screen::set_mode(al & 0x7F))
-      not_emulated(0x10, ah, loc, ("function $00 (set video mode) with mode $" +
-                                   std::string(1, "0123456789ABCDEF"[(al >> 4) & 15]) +
-                                   std::string(1, "0123456789ABCDEF"[al & 15]) +
-                                   " is not emulated (the text modes $00..$03 and $07 are)")
-                                      .c_str());
+    if (!screen::set_mode(al & 0x7F)) {
+      char what[128];
+      std::snprintf(what, sizeof what,
+                    "function $00 (set video mode) with mode $%02X is not emulated (the text "
+                    "modes $00..$03 and $07 are)",
+                    al & 0x7F);
+      not_emulated(0x10, ah, loc, what);
+    }
     break;
   case 0x01: // cursor shape: CH start line (bit 5: hidden), CL end line
     m[kBdaCursorShape] = lo(r.cx);

@@ -45,6 +45,10 @@ struct HeapSite {
   HeapSite &operator=(const HeapSite &) = delete;
 };
 [[noreturn]] void invalid_pointer(Loc loc);
+// Sanitizer builds keep the sanitizer's operator new, so New and Dispose count their blocks
+// against the heap's bound here instead (memory.cpp).
+void count_new(void *p, Loc loc);
+void count_dispose(void *p);
 } // namespace detail
 
 /// GetMem(p, size): p points to `size` fresh bytes (zeroed); out of memory is error 203.
@@ -68,10 +72,16 @@ template <class P> constexpr bool Assigned(P *p) { return p != nullptr; }
 template <class T> void New(T *&p, Loc loc = Loc::current()) {
   detail::HeapSite site(loc);
   p = new T{};
+#if defined(__SANITIZE_ADDRESS__)
+  detail::count_new(p, loc);
+#endif
 }
 template <class T> void Dispose(T *&p, Loc loc = Loc::current()) {
   if (!p)
     detail::invalid_pointer(loc);
+#if defined(__SANITIZE_ADDRESS__)
+  detail::count_dispose(p);
+#endif
   delete p;
 }
 

@@ -1,10 +1,9 @@
 { The Dos unit's interface for roopc: what `uses Dos` declares. Its C++ is in the runtime
   library (runtime/include/roopl/units/dos.hpp, runtime/src/dos.cpp, namespace dos), so roopc
   reads this file for the declarations and includes that header instead of translating it.
-  Intr, MsDos, GetIntVec, SetIntVec, Keep and the Registers record are not provided (real-mode
-  DOS calls have no meaning here). DosError holds the DOS error code of the last routine that
-  sets it, as DOS gave it: 2 file not found, 3 path not found, 5 access denied, 6 invalid
-  handle, 18 no more files. }
+  Intr, MsDos and the interrupt vectors work on the runtime's model of a DOS PC (docs/dos.md).
+  DosError holds the DOS error code of the last routine that sets it, as DOS gave it: 2 file
+  not found, 3 path not found, 5 access denied, 6 invalid handle, 18 no more files. }
 unit Dos;
 
 interface
@@ -101,6 +100,24 @@ procedure GetFAttr(var F; var Attr: Word); external 'dos::GetFAttr';
 procedure SetFAttr(var F; Attr: Word); external 'dos::SetFAttr';
 procedure GetFTime(var F; var Time: Longint); external 'dos::GetFTime';
 procedure SetFTime(var F; Time: Longint); external 'dos::SetFTime';
+
+{ The DOS machine: registers, interrupts, vectors, Keep (runtime/src/dosmachine/dos_unit.cpp) }
+const
+  FCarry = $0001; FParity = $0004; FAuxiliary = $0010; FZero = $0040; FSign = $0080;
+  FOverflow = $0800;
+
+type
+  Registers = record
+    case Integer of
+      0: (AX, BX, CX, DX, BP, SI, DI, DS, ES, Flags: Word);
+      1: (AL, AH, BL, BH, CL, CH, DL, DH: Byte);
+  end;
+
+procedure Intr(IntNo: Byte; var Regs: Registers); external 'dos::Intr';
+procedure MsDos(var Regs: Registers); external 'dos::MsDos';
+procedure GetIntVec(IntNo: Byte; var Vector: Pointer); external 'dos::GetIntVec';
+procedure SetIntVec(IntNo: Byte; Vector: Pointer); external 'dos::SetIntVec';
+procedure Keep(ExitCode: Word); external 'dos::Keep';
 
 implementation
 

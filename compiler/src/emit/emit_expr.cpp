@@ -103,8 +103,8 @@ std::string Emitter::sub(const ast::Expr &e, int prec, bool loose) {
 CppExpr Emitter::expr(const ast::Expr &e) { return exprImpl(e, false); }
 CppExpr Emitter::exprLoose(const ast::Expr &e) { return exprImpl(e, true); }
 
-bool Emitter::switchAt(SourceLoc loc, const char *letter) const {
-  bool on = false;
+bool Emitter::switchAt(SourceLoc loc, const char *letter, bool byDefault) const {
+  bool on = byDefault;
   for (const ast::Directive &d : p_.module->directives) {
     if (d.loc.file != loc.file || d.loc.offset > loc.offset)
       continue;
@@ -222,7 +222,7 @@ CppExpr Emitter::exprCore(const ast::Expr &e, bool loose) {
       // Unit.Name
       if (info.ref == RefKind::RoutineCall || info.ref == RefKind::BuiltinCall)
         return call(e, nullptr, info);
-      return {symbolName(*info.symbol)};
+      return {variableRef(*info.symbol)};
     }
     const Type *bt = p_.info(*f.base).type;
     std::string field = CppName(f.field.name);
@@ -232,9 +232,9 @@ CppExpr Emitter::exprCore(const ast::Expr &e, bool loose) {
       field = CppName(info.symbol->name); // an object's field, perhaps inherited
     if (p_.info(*f.base).ref == RefKind::SelfRef)
       return {"this->" + field};
-    // p^.field reads best as p->field
+    // p^.field reads best as p->field; nil is run-time error 216 (rt/guard.hpp)
     if (const auto *d = ast::As<ast::DerefExpr>(f.base.get()))
-      return {sub(*d->operand, kPostfix) + "->" + field};
+      return {"pas::Deref(" + expr(*d->operand).text + ")->" + field};
     return {sub(*f.base, kPostfix) + "." + field};
   }
   case ast::NodeKind::DerefExpr: {
@@ -242,7 +242,7 @@ CppExpr Emitter::exprCore(const ast::Expr &e, bool loose) {
     const Type *pt = p_.info(*d.operand).type;
     if (pt && pt->kind == TypeKind::Pointer && !pt->base) // P^ of an untyped pointer
       return {"pas::UntypedAt(" + expr(*d.operand).text + ")", kPostfix};
-    return {"*" + sub(*d.operand, kUnary), kUnary};
+    return {"*pas::Deref(" + expr(*d.operand).text + ")", kUnary};
   }
   case ast::NodeKind::NilLiteral:
     return {"nullptr"};
@@ -263,6 +263,8 @@ CppExpr Emitter::exprCore(const ast::Expr &e, bool loose) {
   }
   case ast::NodeKind::IndexExpr: {
     const auto &ix = ast::Cast<ast::IndexExpr>(e);
+    if (info.builtin) // Mem[seg:ofs], Port[p]
+      return machineIndex(ix, *info.builtin);
     std::string s = sub(*ix.base, kPostfix);
     // P[i] of a PChar is plain pointer indexing: TP checks no range there
     const Type *bt = p_.info(*ix.base).type;
@@ -341,7 +343,7 @@ CppExpr Emitter::name(const ast::NameExpr &e) {
     break;
   }
   if (info.symbol)
-    return {symbolName(*info.symbol)};
+    return {variableRef(*info.symbol)};
   return {CppName(e.name.name)};
 }
 
@@ -487,6 +489,8 @@ CppExpr Emitter::call(const ast::Expr &callee, const std::vector<ast::ExprPtr> *
 }
 
 CppExpr Emitter::builtinCall(const BuiltinInfo &b, const std::vector<ast::ExprPtr> *args) {
+  if (b.shape == BuiltinShape::MachineShape)
+    return machineBuiltin(b, args); // emit_dosmachine.cpp
   const std::size_t n = args ? args->size() : 0;
   // {$X+}: a PChar or zero-based char array standing for a string (Val, Assign, Rename)
   auto arg = [&](std::size_t i) {
@@ -594,6 +598,9 @@ CppExpr Emitter::builtinCall(const BuiltinInfo &b, const std::vector<ast::ExprPt
       s += ", " + arg(i);
     return {s + ")"};
   }
+  case BuiltinShape::StringArgProc: // ChDir, MkDir, RmDir: under {$I-} the error waits for IOResult
+    return {std::string(b.cppName) + "(" + arg(0) +
+            (ioChecksAt(callLoc_) ? std::string() : std::string(", pas::NoDirCheck()")) + ")"};
   case BuiltinShape::AssignProc:
     if (b.id == Builtin::Rename)
       return {"pas::Rename(" + fileArg(arg(0)) + ", " + arg(1) + ")"};
@@ -647,6 +654,8 @@ CppExpr Emitter::addressOf(const ast::Expr &x) {
   if ((xi.type && xi.type->kind == TypeKind::Void) ||
       (xi.ref == RefKind::Parameter && xi.symbol && xi.symbol->mode == Param::Mode::Const))
     return {"pas::AddrOf(" + expr(x).text + ")"};
+  if (const auto *d = ast::As<ast::DerefExpr>(&x)) // @p^ is p (nil stays nil)
+    return expr(*d->operand);
   return {"&" + sub(x, kUnary), kUnary};
 }
 

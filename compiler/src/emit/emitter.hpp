@@ -119,7 +119,8 @@ private:
   CppExpr constant(const sema::ConstValue &v, const sema::Type *t);
   std::string argument(const ast::Expr &e, const sema::Param *p);
   bool rangeChecksAt(SourceLoc loc) const { return switchAt(loc, "R"); }
-  bool switchAt(SourceLoc loc, const char *letter) const; // {$X+} in force at loc
+  // {$X+} in force at loc (byDefault: the switch's state without a directive)
+  bool switchAt(SourceLoc loc, const char *letter, bool byDefault = false) const;
   bool isStringObject(const ast::Expr &e) const; // C++ type is a pas::String
 
   // ---- emit_pchar.cpp: {$X+}'s null-terminated strings (issue 14)
@@ -149,6 +150,18 @@ private:
   void emitZeroFields(const sema::Type *t);   // TObject.Init's zero-fill, per object type
   static bool ZeroingInit(const sema::Routine &r); // TObject.Init of the Objects unit
   std::unordered_set<const sema::Routine *> localCodes_;
+
+  // ---- emit_dosmachine.cpp: absolute, Mem/Port, Seg/Ofs/Ptr, interrupt procedures, guards
+  const sema::AbsoluteAt *absoluteOf(const sema::Symbol &s) const;
+  std::string variableRef(const sema::Symbol &s) const; // a use of a variable (absolute: X())
+  bool emitAbsoluteVar(const std::vector<sema::Symbol *> &syms, DeclMode mode);
+  CppExpr machineIndex(const ast::IndexExpr &e, const sema::BuiltinInfo &b);
+  CppExpr machineBuiltin(const sema::BuiltinInfo &b, const std::vector<ast::ExprPtr> *args);
+  bool segOfsSpecialForm(const sema::BuiltinInfo &b, const ast::Expr &arg, CppExpr &out);
+  std::string interruptParams() const;
+  void interruptPrologue(const sema::Routine &r);
+  void pollInLoop();
+
 
   // ---- types (emit_decl.cpp; emit_layout.cpp: TP's data layout)
   // The C++ type of a Pascal variable of type t (a field, an element, a variable, a

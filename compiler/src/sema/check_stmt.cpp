@@ -149,7 +149,7 @@ void Checker::checkAssign(const ast::AssignStmt &s) {
     noProcCall_ = savedNoCall;
     resultTarget_ = savedResultTarget;
     const ExprInfo &ti = infoOf(*s.target);
-    if (!IsError(target) && !ti.assignable) {
+    if (!IsError(target) && !ti.assignable && !isPortElement(*s.target)) {
       diags_.Report(s.target->loc, DiagId::not_assignable_expr);
       checkExpr(*s.value);
       return;

@@ -215,6 +215,17 @@ private:
   // Marks the Objects unit's TObject (and, through the ancestor, its descendants)
   void markZeroInit(Type *obj);
 
+  // ---- check_dosmachine.cpp: absolute, Mem/Port, Seg/Ofs/Ptr..., interrupt procedures
+  bool checkAbsolute(const ast::VarDecl &d, AbsoluteAt &at);
+  const BuiltinInfo *machineArrayOf(const ast::Expr &base); // Mem, MemW, MemL, Port, PortW
+  bool isPortElement(const ast::Expr &e);
+  const Type *checkMachineIndex(const ast::IndexExpr &e, const BuiltinInfo &b, ExprInfo &info);
+  const Type *checkMachineBuiltin(const ast::Expr &callee, const BuiltinInfo &b,
+                                  const std::vector<ast::ExprPtr> *args, ExprInfo &info);
+  bool segOfsSpecialForm(const BuiltinInfo &b, const ast::Expr &arg, ExprInfo &info,
+                         const Type *&result);
+  void checkInterruptHeading(const ast::RoutineDecl &d, Routine *r);
+
   // ---- helpers
   ExprInfo &infoOf(const ast::Node &n) { // inline: called several times per node
     if (n.id >= out_.exprs.size())

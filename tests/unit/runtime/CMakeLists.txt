@@ -4,6 +4,7 @@ add_executable(runtime_tests
   crt_test.cpp
   dos_test.cpp
   pchar_test.cpp
+  dosmachine_test.cpp
   eigen_map_test.cpp
   real48_test.cpp
   objects_test.cpp

@@ -63,12 +63,12 @@ void Report(objects::PCollection Tasks, pas::integer Limit) {
 #line 56 "objects_unit.pas"
   auto AddUp = [&](PTask T) -> void {
 #line 58 "objects_unit.pas"
-    pas::Inc(Total, T->Hours);
+    pas::Inc(Total, pas::Deref(T)->Hours);
   };
   pas::LocalCode AddUp_far{AddUp}; // @AddUp: its address with this frame
   auto TooBig = [&](PTask T) -> bool {
     bool TooBig_result{};
-    TooBig_result = T->Hours > Limit;
+    TooBig_result = pas::Deref(T)->Hours > Limit;
     return TooBig_result;
   };
   pas::LocalCode TooBig_far{TooBig}; // @TooBig: its address with this frame
@@ -77,7 +77,7 @@ void Report(objects::PCollection Tasks, pas::integer Limit) {
   Big = static_cast<PTask>(Tasks->FirstThat(TooBig_far.address()));
   pas::Writeln(pas::Output, Total, " hours");
   if (Big != nullptr)
-    pas::Writeln(pas::Output, "too big: ", *Big->Title);
+    pas::Writeln(pas::Output, "too big: ", *pas::Deref(pas::Deref(Big)->Title));
 }
 
 #line 76 "objects_unit.pas"

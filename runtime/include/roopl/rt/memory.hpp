@@ -86,7 +86,8 @@ template <class P> constexpr bool Assigned(P *p) { return p != nullptr; }
 
 /// New(p) and Dispose(p) for typed pointers: a heap overflow is run-time error 203 and
 /// Dispose(nil) run-time error 204 (invalid pointer operation), at the caller's line.
-/// Dispose leaves p as it was (dangling), as TP does.
+/// Dispose leaves p as it was (dangling), as TP does, so it also takes a typecast pointer
+/// (Dispose(PItem(Item)), as Turbo Vision's FreeItem overrides write it).
 template <class T> void New(T *&p, Loc loc = Loc::current()) {
   detail::HeapSite site(loc);
   p = new T{};
@@ -94,7 +95,7 @@ template <class T> void New(T *&p, Loc loc = Loc::current()) {
   detail::count_new(p, loc);
 #endif
 }
-template <class T> void Dispose(T *&p, Loc loc = Loc::current()) {
+template <class T> void Dispose(T *const &p, Loc loc = Loc::current()) {
   if (!p)
     detail::invalid_pointer(loc);
 #if defined(__SANITIZE_ADDRESS__)

@@ -237,6 +237,9 @@ CppExpr Emitter::exprCore(const ast::Expr &e, bool loose) {
     return {sub(*f.base, kPostfix) + "." + field};
   }
   case ast::NodeKind::DerefExpr:
+    if (info.type && info.type->kind == TypeKind::Void) // P^ of an untyped pointer
+      return {"pas::DerefUntyped(" +
+              exprImpl(*ast::Cast<ast::DerefExpr>(e).operand, false).text + ")"};
     return {"*" + sub(*ast::Cast<ast::DerefExpr>(e).operand, kUnary), kUnary};
   case ast::NodeKind::NilLiteral:
     return {"nullptr"};

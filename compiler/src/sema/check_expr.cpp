@@ -193,6 +193,14 @@ const Type *Checker::checkExprInner(const ast::Expr &e, ExprInfo &info) {
     const Type *pt = checkExpr(*d.operand);
     if (IsError(pt))
       return pt;
+    if (pt->kind == TypeKind::Pointer && !pt->base) {
+      // P^ of an untyped pointer is a variable of no type, as TP has it: it may be passed to
+      // an untyped parameter (GetImage(.., P^), BlockRead(F, P^, N), Move) or typecast
+      ExprInfo &self = infoOf(e);
+      self.ref = RefKind::Deref;
+      self.assignable = true;
+      return untypedType();
+    }
     if (pt->kind != TypeKind::Pointer || !pt->base) {
       diags_.Report(e.loc, DiagId::not_a_pointer, quote(pt));
       return types_.error();

@@ -28,6 +28,11 @@ struct UntypedConst {
   constexpr UntypedConst(Untyped u) : p(u.p) {}
 };
 
+/// P^ of an untyped pointer P (`GetImage(.., P^)`, `BlockRead(F, P^, N)`): a variable of no
+/// type at P, good only for passing to untyped parameters and for typecasts, as in TP.
+struct UntypedVar {};
+inline UntypedVar &DerefUntyped(void *p) { return *static_cast<UntypedVar *>(p); }
+
 /// The address of a variable, or of the variable an untyped parameter stands for.
 template <class T> constexpr void *address_of(T &x) {
   return const_cast<void *>(static_cast<const void *>(std::addressof(x)));

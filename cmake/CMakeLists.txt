@@ -5,7 +5,7 @@ include(CMakePackageConfigHelpers)
 
 set(ROOPL_CMAKE_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/roopl)
 set(export_targets "")
-foreach(t roopc roopl_rt roopl_unit)
+foreach(t roopc roopl_rt roopl_unit roopl_graph)
   if(TARGET ${t})
     list(APPEND export_targets ${t})
   endif()

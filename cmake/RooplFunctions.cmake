@@ -56,6 +56,12 @@ function(add_roopl_program target)
   elseif(TARGET roopl_unit)
     set(unit roopl_unit)
   endif()
+  # The Graph unit's C++ side (drawing, PNG, window): the same, for programs that use Graph.
+  if(TARGET roopl::graph)
+    list(APPEND unit roopl::graph)
+  elseif(TARGET roopl_graph)
+    list(APPEND unit roopl_graph)
+  endif()
 
   # roopc runs in the program's folder with a relative input name, so the #line directives in
   # the generated C++ stay relative (reproducible output, no absolute paths).
@@ -94,7 +100,7 @@ function(add_roopl_program target)
   target_include_directories(${target} PRIVATE "${out_dir}")
   target_link_libraries(${target} PRIVATE ${unit} ${runtime})
   if(unit)
-    target_link_options(${target} PRIVATE "LINKER:--as-needed") # no libfmt without roopl
+    target_link_options(${target} PRIVATE "LINKER:--as-needed") # no libfmt, libpng unused
   endif()
   target_compile_features(${target} PRIVATE cxx_std_20)
   # Translated code follows Turbo Pascal, not C++ idiom: wrapping arithmetic is intended.

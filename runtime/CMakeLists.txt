@@ -8,6 +8,7 @@ add_library(roopl_rt STATIC
   src/dos.cpp
   src/fileio.cpp
   src/files.cpp
+  src/input_wait.cpp
   src/realfmt.cpp
   src/strconv.cpp
   src/system.cpp

@@ -1,4 +1,5 @@
 // The Crt unit: console output with colours and cursor tracking, keyboard input.
+#include "input_wait.hpp"
 #include "state.hpp"
 
 #include <roopl/units/crt.hpp>
@@ -329,6 +330,7 @@ pas::Char ReadKey() {
     c.pending_scan = -1;
     return static_cast<pas::Char>(s);
   }
+  pas::detail::notify_input_wait(); // Graph saves or shows the picture the user looks at
   if (keyboard_raw(1)) {
     int b = read_byte(-1);
     if (b == 0x1b) {

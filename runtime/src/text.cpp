@@ -5,6 +5,7 @@
 // raised as a run-time error at the caller's line, under {$I-} it waits for IOResult.
 // Writeln writes a bare LF.
 #include "fileio.hpp"
+#include "input_wait.hpp"
 #include "realfmt.hpp"
 #include "state.hpp"
 
@@ -70,8 +71,10 @@ bool begin_io(IOArg &a, bool out) {
       fail(NotOpenForInput);
       return false;
     }
-    if (!out && f.std_ == FileRec::Std::In)
+    if (!out && f.std_ == FileRec::Std::In) {
       std::fflush(stdout); // a prompt written before Readln shows, as on TP's console
+      notify_input_wait(); // Graph saves or shows the picture the user looks at
+    }
   }
   return true;
 }

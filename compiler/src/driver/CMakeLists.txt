@@ -23,3 +23,7 @@ endif()
 if(TARGET roopl_unit)
   add_dependencies(roopc roopl_unit)
 endif()
+# The Graph unit's archive (runtime/src/graph) sits there too.
+if(TARGET roopl_graph)
+  add_dependencies(roopc roopl_graph)
+endif()

@@ -71,8 +71,11 @@ std::vector<std::string> CompileCommand(const BuildOptions &o, const RuntimePath
   cmd.push_back("-I" + rt.includeDir);
   cmd.push_back(cpp);
   cmd.push_back(units);
-  // The roopl unit's archive comes first (it calls the runtime); a program that does not use
-  // roopl pulls nothing from it, and --as-needed keeps fmt out of its executable.
+  // The units' archives come first (they call the runtime); a program that does not use
+  // roopl or Graph pulls nothing from them, and --as-needed keeps fmt and libpng out of its
+  // executable.
+  if (!rt.graphLibrary.empty())
+    cmd.push_back(rt.graphLibrary);
   if (!rt.unitLibrary.empty()) {
     cmd.push_back(rt.unitLibrary);
     cmd.push_back(rt.library);
@@ -81,6 +84,11 @@ std::vector<std::string> CompileCommand(const BuildOptions &o, const RuntimePath
     cmd.push_back("-pthread");
   } else {
     cmd.push_back(rt.library);
+  }
+  if (!rt.graphLibrary.empty()) {
+    cmd.push_back("-Wl,--as-needed");
+    cmd.push_back("-lpng");
+    cmd.push_back("-pthread");
   }
   cmd.push_back("-lm");
   cmd.push_back("-o");
@@ -119,6 +127,8 @@ RuntimePaths FindRuntime() {
       rt.unitsDir = (prefix / "share/roopl/units").string();
       if (fs::exists(prefix / "lib/libroopl_unit.a"))
         rt.unitLibrary = (prefix / "lib/libroopl_unit.a").string();
+      if (fs::exists(prefix / "lib/libroopl_graph.a"))
+        rt.graphLibrary = (prefix / "lib/libroopl_graph.a").string();
       rt.found = true;
       return rt;
     }
@@ -130,6 +140,9 @@ RuntimePaths FindRuntime() {
   if (const fs::path unit = fs::path(rt.library).parent_path() / "libroopl_unit.a";
       fs::exists(unit))
     rt.unitLibrary = unit.string();
+  if (const fs::path graph = fs::path(rt.library).parent_path() / "libroopl_graph.a";
+      fs::exists(graph))
+    rt.graphLibrary = graph.string();
 #endif
 #ifdef ROOPC_BUILD_UNITS_DIR
   rt.unitsDir = ROOPC_BUILD_UNITS_DIR;
@@ -219,6 +232,8 @@ int Run(const BuildOptions &options, const std::vector<std::string> &args, std::
   h = Hash(h, FileStamp(rt.library));
   if (!rt.unitLibrary.empty())
     h = Hash(h, FileStamp(rt.unitLibrary));
+  if (!rt.graphLibrary.empty())
+    h = Hash(h, FileStamp(rt.graphLibrary));
   h = Hash(h, FileStamp((fs::path(rt.includeDir) / "roopl/pascal.hpp").string()));
   std::ostringstream key;
   key << std::hex << h;

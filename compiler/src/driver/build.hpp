@@ -16,6 +16,7 @@ struct RuntimePaths {
   std::string includeDir;
   std::string library;
   std::string unitLibrary; // libroopl_unit.a beside it: the roopl unit, link and simulator
+  std::string graphLibrary; // libroopl_graph.a beside it: the Graph unit (needs -lpng)
   std::string unitsDir; // the built-in units: <prefix>/share/roopl/units, or runtime/units
   bool found = false;
 };

@@ -79,7 +79,7 @@ bool IsSystemUnit(const std::string &lower) { return lower == "system"; }
 // built-in unit directory) only tells sema what they declare; the translation includes this
 // header instead of translating them (docs/codegen.md, "Units").
 std::string RuntimeHeaderOf(const std::string &lower) {
-  if (lower == "crt" || lower == "dos")
+  if (lower == "crt" || lower == "dos" || lower == "graph")
     return "roopl/units/" + lower + ".hpp";
   return {};
 }

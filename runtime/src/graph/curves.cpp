@@ -70,7 +70,6 @@ std::vector<Point> EllipseQuadrant(int rx, int ry) {
     const std::vector<Point> o = CircleOctant(rx);
     for (const Point &p : o) // angles 0..45: the octant mirrored about the diagonal
       q.push_back({p.y, p.x});
-    std::reverse(q.begin(), q.end());
     std::vector<Point> upper(o.rbegin(), o.rend()); // angles 45..90
     if (!upper.empty() && upper.front() == q.back())
       upper.erase(upper.begin());
@@ -102,6 +101,9 @@ std::vector<Point> EllipseQuadrant(int rx, int ry) {
       p += 4 * (2 * b2 * x - 2 * a2 * y + a2);
     }
   }
+  // a very flat ellipse leaves region 2 before reaching its end: the axis row goes on to rx
+  for (int xe = q.back().x + 1; xe <= rx; ++xe)
+    q.push_back({xe, 0});
   std::reverse(q.begin(), q.end());
   return q;
 }

@@ -843,9 +843,11 @@ void Emitter::emitExternal(const Routine &r) {
     return;
   const bool foreign = !r.externalNs.empty() && r.externalNs != ns_;
   qualifyAll_ = foreign; // the types are named from outside the unit's namespace
-  const std::string proto = (r.result ? cppType(r.result) : std::string("void")) + " " +
-                            r.externalName + "(" + paramList(r) + ");";
+  std::string proto = (r.result ? cppType(r.result) : std::string("void")) + " " +
+                      r.externalName + "(" + paramList(r) + ");";
   qualifyAll_ = false;
+  if (r.linkedBgiFile) // its address goes to RegisterBGIdriver/RegisterBGIfont, built in
+    proto = "inline void " + r.externalName + "() {} // a BGI file linked in with {$L}";
   if (!foreign) {
     w_.line(proto);
     return;

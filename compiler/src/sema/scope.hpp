@@ -54,6 +54,10 @@ struct Routine {
   bool external = false;
   std::string externalNs;
   std::string externalName;
+  // A parameterless external procedure of a module that links only Borland's BGI driver and
+  // font files ({$L EGAVGA.OBJ}): the data RegisterBGIdriver/RegisterBGIfont are given, which
+  // the Graph unit has built in; it gets an empty C++ body (emitExternal).
+  bool linkedBgiFile = false;
   // Methods: the object type and the method; `Self` inside the body.
   const Type *objectType = nullptr;
   const Method *method = nullptr;

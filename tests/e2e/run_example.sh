@@ -6,6 +6,7 @@
 #   STEM.exit   the expected exit status (default 0)
 #   STEM.facts  facts the trace must show (tests/e2e/trace_check.cpp), when present
 #   STEM.faults a val2sim --faults specification for MODE faults
+#   STEM.png    the picture a Graph example leaves (ROOPL_GRAPH), compared by roopl_pngcmp
 # MODE: sim (default) = the built-in simulator in the program's process (ROOPL_PORT unset);
 # tcp = val2sim as a separate process on a TCP port; pty = val2sim on a pseudo-terminal at
 # 9600 baud; faults = tcp with the line damaged as STEM.faults says (dropped, corrupted,
@@ -31,6 +32,9 @@ expected_status=0
 trace=$work/trace.csv
 inputs_args=()
 unset ROOPL_PORT ROOPL_INPUTS ROOPL_TRACE ROOPL_PLOT
+# A Graph example keeps its picture in the work folder (never a window during the tests).
+export ROOPL_GRAPH=$work/$name.png
+unset DISPLAY WAYLAND_DISPLAY
 if [ -f "$stem.in" ]; then inputs_args=(--inputs "$stem.in"); fi
 
 case $mode in
@@ -96,6 +100,16 @@ if [ -f "$stem.facts" ]; then
     failed=1
   elif ! "$trace_check" "$trace" "$stem.facts"; then
     echo "e2e: the trace of $name ($mode) does not show $stem.facts" >&2
+    failed=1
+  fi
+fi
+if [ -f "$stem.png" ]; then
+  pngcmp=$(dirname "$exe")/roopl_pngcmp
+  if [ ! -f "$ROOPL_GRAPH" ]; then
+    echo "e2e: $name ($mode) left no picture ($stem.png expected)" >&2
+    failed=1
+  elif ! "$pngcmp" "$stem.png" "$ROOPL_GRAPH" >&2; then
+    echo "e2e: the picture of $name ($mode) differs from $stem.png" >&2
     failed=1
   fi
 fi

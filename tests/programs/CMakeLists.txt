@@ -3,8 +3,16 @@
 # `fail_objects` must be rejected by roopc (check-fail.sh); all others are built with
 # `roopc build`, run, and their
 # stdout and exit status compared with NAME.out and NAME.exit (run-program.sh).
-set(ROOPL_PROGRAM_FOLDERS "core;fail;tp7;objects;fail_objects;roopl;legacy" CACHE STRING
-  "Folders of tests/programs whose programs become CTest tests (core, fail, tp7, objects, fail_objects, roopl, legacy)")
+set(ROOPL_PROGRAM_FOLDERS "core;fail;tp7;objects;fail_objects;roopl;legacy;graph" CACHE STRING
+  "Folders of tests/programs whose programs become CTest tests (core, fail, tp7, objects, fail_objects, roopl, legacy, graph)")
+
+# The Graph programs' golden pictures (NAME.png, NAME-N.png beside NAME.pas) are compared with
+# the pictures the run leaves by roopl_pngcmp, which compare-run.sh finds beside roopc.
+if(TARGET roopl_graph)
+  add_executable(roopl_pngcmp pngcmp.cpp)
+  target_link_libraries(roopl_pngcmp PRIVATE roopl_graph)
+  target_include_directories(roopl_pngcmp PRIVATE ${PROJECT_SOURCE_DIR}/runtime/src/graph)
+endif()
 
 # roopl_test_programs(FOLDER OUT_VAR): the test programs of FOLDER, as absolute paths: every
 # FOLDER/*.pas, and FOLDER/<test>/main.pas for multi-file tests (a folder per test).

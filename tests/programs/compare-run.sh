@@ -22,9 +22,10 @@ compare_run() {
     echo "missing expected output $base.out" >&2
     return 1
   fi
-  # Programs run in the work folder so any file they create stays out of the source tree.
-  (cd "$work" && timeout 30 env ${envs[@]+"${envs[@]}"} "$exe" <"$input" >"$work/actual.out" \
-    2>"$work/actual.err")
+  # Programs run in the work folder so any file they create stays out of the source tree,
+  # and without a display, so a Graph program never opens a window (docs/graph.md).
+  (cd "$work" && timeout 30 env -u DISPLAY -u WAYLAND_DISPLAY ${envs[@]+"${envs[@]}"} "$exe" \
+    <"$input" >"$work/actual.out" 2>"$work/actual.err")
   status=$?
   if [[ $status -eq 124 ]]; then
     echo "FAIL: $exe timed out after 30 s" >&2
@@ -40,6 +41,7 @@ compare_run() {
     echo "FAIL: exit status $status, expected $expected_exit"
     ok=1
   fi
+  compare_pictures "$src" "$work" "$(basename "$exe")" || ok=1
   if [[ $ok -ne 0 && -s $work/actual.err ]]; then
     echo "standard error was:"
     head -20 "$work/actual.err"
@@ -65,4 +67,56 @@ stage_sources() {
     compgen -G "$dir/*.inc" >/dev/null && cp "$dir"/*.inc "$work/src/"
   fi
   basename "$src"
+}
+
+# compare_pictures SRC.pas WORKDIR NAME: a Graph program's pictures. NAME.png and NAME-N.png
+# beside the test are the pictures its run must leave in WORKDIR (ROOPL_GRAPH=NAME.png in
+# NAME.env, or the default NAME.png): each is compared by roopl_pngcmp ($ROOPL_PNGCMP), and
+# a picture left without a golden one fails too. ROOPL_UPDATE_GOLDENS=1 makes the pictures
+# left the new golden ones instead (docs/graph.md, "Tests").
+compare_pictures() {
+  local src=$1 work=$2 name=$3
+  local dir base
+  dir=$(dirname "$src")
+  base=$(basename "${src%.pas}")
+  [[ $base == main ]] && base=$name
+  local -a golden=() left=()
+  local f
+  for f in "$dir/$base.png" "$dir/$base"-[0-9]*.png; do [[ -f $f ]] && golden+=("$f"); done
+  for f in "$work/$name.png" "$work/$name"-[0-9]*.png; do [[ -f $f ]] && left+=("$f"); done
+  [[ ${#golden[@]} -eq 0 && ${#left[@]} -eq 0 ]] && return 0
+  if [[ ${ROOPL_UPDATE_GOLDENS:-} == 1 ]]; then
+    rm -f "$dir/$base.png" "$dir/$base"-[0-9]*.png
+    for f in ${left[@]+"${left[@]}"}; do
+      local b=${f##*/}
+      cp "$f" "$dir/${b/#$name/$base}"
+      echo "updated ${dir}/${b/#$name/$base}"
+    done
+    return 0
+  fi
+  if [[ -z ${ROOPL_PNGCMP:-} || ! -x $ROOPL_PNGCMP ]]; then
+    echo "FAIL: no picture comparer (roopl_pngcmp beside roopc; ROOPL_PNGCMP=${ROOPL_PNGCMP:-})"
+    return 1
+  fi
+  local bad=0
+  for f in ${golden[@]+"${golden[@]}"}; do
+    local b=${f##*/}
+    local mine="$work/${b/#$base/$name}"
+    if [[ ! -f $mine ]]; then
+      echo "FAIL: the program left no ${mine##*/} (expected: $f)"
+      bad=1
+    elif ! "$ROOPL_PNGCMP" "$f" "$mine" >"$work/pngcmp.log"; then
+      echo "FAIL: ${mine##*/} differs from $f:"
+      head -6 "$work/pngcmp.log"
+      bad=1
+    fi
+  done
+  for f in ${left[@]+"${left[@]}"}; do
+    local b=${f##*/}
+    [[ -f $dir/${b/#$name/$base} ]] || { echo "FAIL: the program left ${b}, which has no golden picture"; bad=1; }
+  done
+  if [[ $bad -ne 0 ]]; then
+    echo "(if the new pictures are right: ROOPL_UPDATE_GOLDENS=1 ctest --test-dir build -R '^programs\.graph\.' ; then look at them)"
+  fi
+  return $bad
 }

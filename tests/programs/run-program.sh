@@ -7,6 +7,8 @@ set -u
 roopc=$1 src=$2 work=$3
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 source "$here/compare-run.sh"
+# Graph programs' pictures are compared by roopl_pngcmp, built beside roopc.
+export ROOPL_PNGCMP=${ROOPL_PNGCMP:-$(dirname "$roopc")/roopl_pngcmp}
 
 rm -rf "$work" && mkdir -p "$work"
 name=$(stage_sources "$src" "$work")

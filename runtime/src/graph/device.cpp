@@ -106,9 +106,9 @@ std::string Device::errorMessage(int code) const {
   case -2:
     return "Graphics hardware not detected";
   case -3:
-    return "Device driver file not found (" + lastFile_ + ")";
+    return "Device driver file not found (" + driverFile_ + ")";
   case -4:
-    return "Invalid device driver file (" + lastFile_ + ")";
+    return "Invalid device driver file (" + driverFile_ + ")";
   case -5:
     return "Not enough memory to load driver";
   case -6:
@@ -116,7 +116,7 @@ std::string Device::errorMessage(int code) const {
   case -7:
     return "Out of memory in flood fill";
   case -8:
-    return "Font file not found (" + lastFile_ + ")";
+    return "Font file not found (" + fontFile_ + ")";
   case -9:
     return "Not enough memory to load font";
   case -10:
@@ -126,7 +126,7 @@ std::string Device::errorMessage(int code) const {
   case -12:
     return "Graphics I/O error";
   case -13:
-    return "Invalid font file (" + lastFile_ + ")";
+    return "Invalid font file (" + fontFile_ + ")";
   case -14:
     return "Invalid font number";
   case -15:
@@ -150,13 +150,13 @@ bool Device::init(int &driver, int &mode) {
   if (d == 0)
     detect(d, m);
   if (d > 10 && static_cast<std::size_t>(d - 11) < userDrivers_.size()) {
-    lastFile_ = userDrivers_[static_cast<std::size_t>(d - 11)] + ".BGI";
+    driverFile_ = userDrivers_[static_cast<std::size_t>(d - 11)] + ".BGI";
     result_ = driver = -3; // grFileNotFound: there are no .BGI files here
     return false;
   }
   int lo = 0, hi = 0;
   if (!ModeRange(d, lo, hi)) {
-    lastFile_.clear();
+    driverFile_.clear();
     result_ = driver = -4; // grInvalidDriver
     return false;
   }
@@ -796,7 +796,7 @@ int Device::setTextStyle(int font, int direction, int size) {
   text_.vertical = direction == 1;
   text_.size = font == 0 ? std::clamp(size, 1, 10) : std::min(size, 10);
   if (design == -1) {
-    lastFile_ = userFonts_[static_cast<std::size_t>(font - 5)].first + ".CHR";
+    fontFile_ = userFonts_[static_cast<std::size_t>(font - 5)].first + ".CHR";
     text_.font = 0; // the font file is not there: the default font stays
     text_.size = std::clamp(size, 1, 10);
     reportedFont_ = 0;

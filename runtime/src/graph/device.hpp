@@ -156,7 +156,7 @@ private:
 
   std::mutex mutex_;
   int result_ = 0;
-  std::string lastFile_;
+  std::string driverFile_, fontFile_; // the last .BGI and .CHR file looked for
   int driver_ = 0;
   const ModeInfo *mode_ = nullptr;
   bool graphics_ = false;

@@ -126,7 +126,7 @@ pas::integer GetMaxMode() {
 
 void GetModeRange(pas::integer GraphDriver, pas::integer &LoMode, pas::integer &HiMode) {
   Locked l;
-  int driver = GraphDriver == CurrentDriver ? l.d.driver() : GraphDriver;
+  const int driver = l.d.internalDriver(GraphDriver);
   int lo = -1, hi = -1;
   if (!detail::ModeRange(driver, lo, hi))
     lo = hi = -1;

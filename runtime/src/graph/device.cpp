@@ -149,10 +149,15 @@ bool Device::init(int &driver, int &mode) {
   int d = driver, m = mode;
   if (d == 0)
     detect(d, m);
+  int program = d; // the number the program knows the driver by
   if (d > 10 && static_cast<std::size_t>(d - 11) < userDrivers_.size()) {
-    driverFile_ = userDrivers_[static_cast<std::size_t>(d - 11)] + ".BGI";
-    result_ = driver = -3; // grFileNotFound: there are no .BGI files here
-    return false;
+    const std::string &name = userDrivers_[static_cast<std::size_t>(d - 11)];
+    d = EmulatedUserDriver(name);
+    if (d < 0) {
+      driverFile_ = name + ".BGI";
+      result_ = driver = -3; // grFileNotFound: there are no .BGI files here
+      return false;
+    }
   }
   int lo = 0, hi = 0;
   if (!ModeRange(d, lo, hi)) {
@@ -165,9 +170,10 @@ bool Device::init(int &driver, int &mode) {
     result_ = driver = -10; // grInvalidMode
     return false;
   }
-  driver = d;
+  driver = program;
   mode = m;
   driver_ = d;
+  programDriver_ = program;
   mode_ = info;
   result_ = 0;
   setMode(m);
@@ -237,6 +243,14 @@ void Device::defaults() {
   userFill_.fill(0xFF);
   text_ = TextStyle{};
   reportedFont_ = 0;
+}
+
+int Device::internalDriver(int driver) const {
+  if (driver == -128) // CurrentDriver
+    return driver_;
+  if (driver > 10 && static_cast<std::size_t>(driver - 11) < userDrivers_.size())
+    return EmulatedUserDriver(userDrivers_[static_cast<std::size_t>(driver - 11)]);
+  return driver;
 }
 
 int Device::installUserDriver(std::string_view name) {

@@ -55,6 +55,11 @@ public:
   void restoreCrt() { graphics_ = false; }
   void defaults();
   int driver() const { return driver_; }
+  /// The driver number of the program's InitGraph (an installed driver's own number).
+  int programDriver() const { return programDriver_; }
+  /// The driver the unit draws with for a number a program gives (CurrentDriver, an
+  /// installed user driver it emulates), -1 for none.
+  int internalDriver(int driver) const;
   const ModeInfo *mode() const { return mode_; }
   int installUserDriver(std::string_view name);
   int installUserFont(std::string_view name);
@@ -157,7 +162,7 @@ private:
   std::mutex mutex_;
   int result_ = 0;
   std::string driverFile_, fontFile_; // the last .BGI and .CHR file looked for
-  int driver_ = 0;
+  int driver_ = 0, programDriver_ = 0;
   const ModeInfo *mode_ = nullptr;
   bool graphics_ = false;
   std::vector<Surface> pages_;

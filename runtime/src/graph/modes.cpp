@@ -42,6 +42,12 @@ constexpr ModeInfo kModes[] = {
   {9, 1,  640,  350,  16, 2,  7750, CM::Ega16,  0, false, "640 x 350 EGA"},
   {9, 2,  640,  480,  16, 1, 10000, CM::Ega16,  0, false, "640 x 480 VGA"},
   {10, 0, 720,  350,   2, 1,  7500, CM::Mono2,  0, false, "720 x 350 PC3270"},
+  // SVGA256.BGI, the most used third-party driver, installed with InstallUserDriver
+  {kSvga256, 0,  320, 200, 256, 1,  8333, CM::Dac256, 0, false, "320 x 200 x 256"},
+  {kSvga256, 1,  640, 400, 256, 1,  8333, CM::Dac256, 0, false, "640 x 400 x 256"},
+  {kSvga256, 2,  640, 480, 256, 1, 10000, CM::Dac256, 0, false, "640 x 480 x 256"},
+  {kSvga256, 3,  800, 600, 256, 1, 10000, CM::Dac256, 0, false, "800 x 600 x 256"},
+  {kSvga256, 4, 1024, 768, 256, 1, 10000, CM::Dac256, 0, false, "1024 x 768 x 256"},
 };
 // clang-format on
 
@@ -86,12 +92,16 @@ const char *DriverName(int driver) {
     return "ATT";
   case 10:
     return "PC3270";
+  case kSvga256:
+    return "SVGA256";
   default:
     return "";
   }
 }
 
-bool HasDac(int driver) { return driver == 9 || driver == 6; }
+bool HasDac(int driver) { return driver == 9 || driver == 6 || driver == kSvga256; }
+
+int EmulatedUserDriver(const std::string &name) { return name == "SVGA256" ? kSvga256 : -1; }
 
 Rgb EgaColor(int v) {
   auto c = [&](int hi, int lo) {

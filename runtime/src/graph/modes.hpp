@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdint>
+#include <string>
 
 namespace graph::detail {
 
@@ -29,6 +30,12 @@ struct ModeInfo {
   bool line200;     // a 200-line 16-colour mode: colours decode as the CGA's (bit 4 intensity)
   const char *name; // GetModeName
 };
+
+/// The internal number of a user driver the unit emulates (InstallUserDriver), not one a
+/// program sees: SVGA256.BGI's 256-colour modes 0..4 (320x200 .. 1024x768).
+inline constexpr int kSvga256 = 100;
+/// The emulated driver of a user driver's file name (upper case, no extension), or -1.
+int EmulatedUserDriver(const std::string &name);
 
 /// The mode of `driver` numbered `mode`, or null.
 const ModeInfo *FindMode(int driver, int mode);

@@ -754,9 +754,14 @@ void Device::putImage(int x, int y, const std::uint8_t *buf, int op) {
   const int colors = mode_->colors, rb = RowBytes(colors, w);
   const Op o = op >= 0 && op <= 4 ? static_cast<Op>(op) : Op::Copy;
   Raster r = painter();
-  const std::uint8_t *in = buf + 4;
-  for (int j = 0; j < h; ++j, in += rb)
-    for (int i = 0; i < w; ++i) {
+  // only the rows and columns that can land in the clipping rectangle are read
+  const Point at = abs(x, y);
+  const Rect &c = r.clip();
+  const int j0 = std::max(0, c.y1 - at.y), j1 = std::min(h - 1, c.y2 - at.y);
+  const int i0 = std::max(0, c.x1 - at.x), i1 = std::min(w - 1, c.x2 - at.x);
+  const std::uint8_t *in = buf + 4 + static_cast<long>(rb) * std::max(j0, 0);
+  for (int j = j0; j <= j1; ++j, in += rb)
+    for (int i = i0; i <= i1; ++i) {
       int v = 0;
       switch (colors) {
       case 16: {

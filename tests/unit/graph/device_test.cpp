@@ -126,13 +126,30 @@ TEST(GraphDevice, ErrorsAreReportedOnceByGraphResult) {
 
 TEST(GraphDevice, UserDriversAndFonts) {
   Init();
-  const pas::integer drv = InstallUserDriver("SVGA256", nullptr);
+  const pas::integer drv = InstallUserDriver("VESA16", nullptr);
   EXPECT_EQ(drv, 11);
-  EXPECT_EQ(InstallUserDriver("svga256.bgi", nullptr), 11);
+  EXPECT_EQ(InstallUserDriver("vesa16.bgi", nullptr), 11);
   pas::integer d = drv, m = 0;
   InitGraph(d, m, "");
   EXPECT_EQ(d, grFileNotFound);
-  EXPECT_EQ(S(GraphErrorMsg(GraphResult())), "Device driver file not found (SVGA256.BGI)");
+  EXPECT_EQ(S(GraphErrorMsg(GraphResult())), "Device driver file not found (VESA16.BGI)");
+  // SVGA256.BGI is emulated: its five 256-colour modes, under the number it was given
+  const pas::integer svga = InstallUserDriver("C:\\BGI\\SVGA256.BGI", nullptr);
+  EXPECT_EQ(svga, 12);
+  d = svga;
+  m = 3;
+  InitGraph(d, m, "");
+  EXPECT_EQ(GraphResult(), grOk);
+  EXPECT_EQ(d, 12);
+  EXPECT_EQ(GetMaxX(), 799);
+  EXPECT_EQ(GetMaxColor(), 255);
+  EXPECT_EQ(S(GetDriverName()), "SVGA256");
+  pas::integer lo = 0, hi = 0;
+  GetModeRange(svga, lo, hi);
+  EXPECT_EQ(lo, 0);
+  EXPECT_EQ(hi, 4);
+  SetRGBPalette(200, 255, 0, 0);
+  EXPECT_EQ(GraphResult(), grOk);
   Init();
   const pas::integer trip = InstallUserFont("TRIP.CHR");
   EXPECT_EQ(trip, 5);

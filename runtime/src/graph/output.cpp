@@ -31,6 +31,12 @@ std::string ProgramName() {
   return ec || exe.empty() ? std::string("graph") : exe.filename().string();
 }
 
+std::string Absolute(const std::string &path) {
+  std::error_code ec;
+  const std::filesystem::path p = std::filesystem::absolute(path, ec);
+  return ec ? path : p.string();
+}
+
 void WaitHook() {
   Device &d = Device::Instance();
   std::lock_guard<std::mutex> g(d.lock());
@@ -65,7 +71,7 @@ void Output::configure() {
     kind_ = Kind::None;
   } else if (EndsWithPng(v)) {
     kind_ = Kind::File;
-    path_ = v;
+    path_ = Absolute(v); // where the program started, whatever ChDir does later
   } else {
     std::fprintf(stderr,
                  "Graph: ROOPL_GRAPH=%s: expected FILE.png, window or none; the picture is "
@@ -96,7 +102,7 @@ void Output::openWindow(Device &d) {
     if ((x && *x) || (wl && *wl))
       std::fprintf(stderr, "Graph: %s\n", error.c_str());
     kind_ = Kind::File;
-    path_ = ProgramName() + ".png";
+    path_ = Absolute(ProgramName() + ".png");
   } else {
     std::fprintf(stderr, "Graph: ROOPL_GRAPH=window: %s; the program goes on without it\n",
                  error.c_str());
@@ -122,7 +128,7 @@ void Output::save(const Device &d, const std::string &path) {
     std::fprintf(stderr,
                  "Graph: the picture is in %s (ROOPL_GRAPH chooses another FILE.png, window "
                  "or none)\n",
-                 path.c_str());
+                 std::filesystem::path(path).filename().c_str());
   }
 }
 

@@ -138,7 +138,6 @@ private:
       if (window)
         sdl.DestroyWindow(window);
       sdl.Quit();
-      dlclose(sdl.lib);
       opened.set_value(error);
       return;
     }
@@ -186,7 +185,7 @@ private:
       sdl.DestroyWindow(window);
     }
     sdl.Quit();
-    dlclose(sdl.lib);
+    // the library stays loaded: SDL and the libraries it loads keep state past SDL_Quit
   }
 
   Device &device_;

@@ -5,6 +5,7 @@
 # window asked for: one line on standard error, the same output. Usage: window_xvfb.sh ROOPC WORKDIR
 set -u
 roopc=$1 work=$2
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
 cat >live.pas <<'PAS'
 program Live;
@@ -30,6 +31,8 @@ for tool in xvfb-run xauth; do
   command -v $tool >/dev/null || { echo "FAIL: $tool is missing (run scripts/setup)"; exit 1; }
 done
 fail=0
+# under the asan preset: what SDL2 and D-Bus keep after SDL_Quit is theirs, not a leak of ours
+export LSAN_OPTIONS="suppressions=$here/lsan.supp:print_suppressions=0"
 out=$(ROOPL_GRAPH=window timeout 60 xvfb-run -a ./live 2>err.txt </dev/null)
 status=$?
 [[ $status -eq 0 ]] || { echo "FAIL: exit status $status under Xvfb"; fail=1; }

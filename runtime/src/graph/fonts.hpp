@@ -33,11 +33,17 @@ struct StrokeFont {
 /// that all four BGI stroked fonts share.
 const StrokeFont &SharedStrokeFont();
 
-/// How a BGI font draws the shared design: a factor on its units and the pen's passes, each
-/// an offset in pixels at which every stroke is drawn again (docs/graph.md, "Stroked fonts").
+/// The shared design with serifs: a short cross stroke at each end of a stroke that meets
+/// the baseline, the x-height, the capitals' height or the descender line steeply.
+const StrokeFont &SerifStrokeFont();
+
+/// How a BGI font draws the shared design: a factor on its units, the pen's passes (each an
+/// offset in pixels at which every stroke is drawn again) and whether it has serifs
+/// (docs/graph.md, "Text").
 struct StrokeStyle {
   double scale = 1;
   std::vector<Point> passes{{0, 0}};
+  bool serifs = false;
 };
 /// Triplex (1), Small (2), SansSerif (3), Gothic (4).
 const StrokeStyle &StrokeStyleOf(int font);

@@ -4,11 +4,13 @@
 // fonts"). A glyph is polylines separated by ';' of points "x,y"; "(cx,cy,rx,ry,a0,a1)" in a
 // polyline stands for the points of an elliptical arc from angle a0 to a1 (degrees,
 // counter-clockwise; clockwise when a1 < a0). The advance is the glyph's right edge plus 3.
+// Triplex adds serifs to the design (SerifStrokeFont).
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <numbers>
 #include <string>
+#include <utility>
 
 #include "fonts.hpp"
 
@@ -184,8 +186,32 @@ const StrokeFont &SharedStrokeFont() {
   return font;
 }
 
+const StrokeFont &SerifStrokeFont() {
+  static const StrokeFont font = [] {
+    StrokeFont f = SharedStrokeFont();
+    for (StrokeFont::Glyph &g : f.glyphs) {
+      std::vector<std::vector<StrokeFont::PointF>> serifs;
+      for (const auto &line : g.strokes) {
+        // each end of the polyline, with the point next to it
+        const std::pair<StrokeFont::PointF, StrokeFont::PointF> ends[2] = {
+            {line.front(), line[1]}, {line.back(), line[line.size() - 2]}};
+        for (const auto &[end, next] : ends) {
+          const double dx = next.x - end.x, dy = next.y - end.y;
+          const bool steep = std::abs(dy) > 2 * std::abs(dx) && std::abs(dy) >= 4;
+          const bool onLine = end.y == 0 || end.y == 16 || end.y == 24 || end.y == -8;
+          if (steep && onLine)
+            serifs.push_back({{end.x - 2, end.y}, {end.x + 2, end.y}});
+        }
+      }
+      g.strokes.insert(g.strokes.end(), serifs.begin(), serifs.end());
+    }
+    return f;
+  }();
+  return font;
+}
+
 const StrokeStyle &StrokeStyleOf(int font) {
-  static const StrokeStyle triplex{1, {{0, 0}, {1, 0}, {0, 1}}};
+  static const StrokeStyle triplex{1, {{0, 0}, {1, 0}, {0, 1}}, true};
   static const StrokeStyle small{1.0 / 3, {{0, 0}}};
   static const StrokeStyle sans{1, {{0, 0}}};
   static const StrokeStyle gothic{1, {{0, 0}, {1, -1}}};

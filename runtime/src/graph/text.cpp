@@ -68,8 +68,8 @@ void DrawBitmap(Raster &r, Point at, const TextStyle &s, std::string_view text,
 
 void DrawStroked(Raster &r, Point at, const TextStyle &s, std::string_view text,
                  std::uint8_t color) {
-  const StrokeFont &f = SharedStrokeFont();
   const StrokeStyle &style = StrokeStyleOf(s.font);
+  const StrokeFont &f = style.serifs ? SerifStrokeFont() : SharedStrokeFont();
   const double rx = RatioX(s), ry = RatioY(s);
   const int w = TextWidthOf(s, text), h = TextHeightOf(s);
   const int capPx = Round(f.cap * ry);

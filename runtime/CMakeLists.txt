@@ -30,7 +30,7 @@ endif()
 # exported it is roopl::runtime.
 set_target_properties(roopl_rt PROPERTIES EXPORT_NAME runtime)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-# The built-in units' Pascal sources (crt, dos, printer, roopl, and the include file holding
+# The built-in units' Pascal sources (crt, dos, graph, printer, roopl, and the include file holding
 # roopl's interface): an installed roopc reads them from <prefix>/share/roopl/units
 # (compiler/src/driver/build.cpp).
 install(DIRECTORY units/ DESTINATION ${CMAKE_INSTALL_DATADIR}/roopl/units

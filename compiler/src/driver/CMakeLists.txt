@@ -2,7 +2,7 @@
 add_executable(roopc main.cpp translate.cpp build.cpp hugepages.cpp)
 target_include_directories(roopc PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(roopc PRIVATE roopc_parse roopc_sema roopc_emit CLI11::CLI11)
-# The built-in units (crt, dos, printer, roopl: Pascal sources) of the source tree; an installed
+# The built-in units (crt, dos, graph, printer, roopl: Pascal sources) of the source tree; an installed
 # roopc reads <prefix>/share/roopl/units.
 target_compile_definitions(roopc PRIVATE
   ROOPC_BUILD_UNITS_DIR="${PROJECT_SOURCE_DIR}/runtime/units")

@@ -215,7 +215,7 @@ private:
   diag::DiagnosticEngine &diags_;
   const parse::ParseOptions &popts_;
   std::vector<fs::path> dirs_;
-  fs::path builtinDir_; // the built-in units (crt, dos, printer, roopl), searched last
+  fs::path builtinDir_; // the built-in units (crt, dos, graph, printer, roopl), searched last
   std::vector<std::string> inProgress_;
   std::vector<const ast::Module *> inProgressModules_;
   std::vector<bool> inProgressImpl_; // its interface's uses are all loaded

@@ -90,19 +90,29 @@ std::string LowerCase(std::string s) {
   return s;
 }
 
-// Finds NAME.pas (in any letter case) in the folders, in order.
+// Finds NAME.pas (in any letter case) in the folders, in order; a name longer than DOS's
+// eight characters is also looked for by its first eight, as TP looked for its file
+// (`uses LitClavier` reads LITCLAVI.PAS).
 std::string FindUnitFile(const std::string &name, const std::string &inFile,
                          const std::vector<fs::path> &dirs) {
   std::error_code ec;
   const std::string wanted = LowerCase(name) + ".pas";
+  const std::string dosName = name.size() > 8 ? LowerCase(name.substr(0, 8)) + ".pas" : "";
   for (const fs::path &dir : dirs) {
     if (!inFile.empty() && fs::exists(dir / inFile, ec))
       return (dir / inFile).string();
     if (fs::exists(dir / (name + ".pas"), ec))
       return (dir / (name + ".pas")).string();
-    for (const auto &entry : fs::directory_iterator(dir.empty() ? fs::path(".") : dir, ec))
-      if (LowerCase(entry.path().filename().string()) == wanted)
+    std::string truncated;
+    for (const auto &entry : fs::directory_iterator(dir.empty() ? fs::path(".") : dir, ec)) {
+      const std::string file = LowerCase(entry.path().filename().string());
+      if (file == wanted)
         return (dir / entry.path().filename()).string();
+      if (!dosName.empty() && file == dosName)
+        truncated = (dir / entry.path().filename()).string();
+    }
+    if (!truncated.empty())
+      return truncated;
   }
   return {};
 }

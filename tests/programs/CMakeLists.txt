@@ -3,8 +3,8 @@
 # `fail_objects` must be rejected by roopc (check-fail.sh); all others are built with
 # `roopc build`, run, and their
 # stdout and exit status compared with NAME.out and NAME.exit (run-program.sh).
-set(ROOPL_PROGRAM_FOLDERS "core;fail;tp7;objects;fail_objects;roopl;legacy;graph" CACHE STRING
-  "Folders of tests/programs whose programs become CTest tests (core, fail, tp7, objects, fail_objects, roopl, legacy, graph)")
+set(ROOPL_PROGRAM_FOLDERS "core;fail;tp7;objects;fail_objects;roopl;legacy;layout;graph" CACHE STRING
+  "Folders of tests/programs whose programs become CTest tests (core, fail, tp7, objects, fail_objects, roopl, legacy, layout, graph)")
 
 # The Graph programs' golden pictures (NAME.png, NAME-N.png beside NAME.pas) are compared with
 # the pictures the run leaves by roopl_pngcmp, which compare-run.sh finds beside roopc.

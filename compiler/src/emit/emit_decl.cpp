@@ -226,7 +226,7 @@ std::string Emitter::intType(IntKind k) const {
   return "pas::integer";
 }
 
-std::string Emitter::cppType(const Type *t) const {
+std::string Emitter::valueType(const Type *t) const {
   if (!t)
     return "void";
   if (!t->cppName.empty())
@@ -266,7 +266,7 @@ std::string Emitter::cppType(const Type *t) const {
     const Type *b = OrdinalBase(t);
     if (b->kind == TypeKind::Integer)
       return intType(StorageFor(t->lo, t->hi));
-    return cppType(b);
+    return valueType(b);
   }
   case TypeKind::Array:
     return "pas::Array<" + cppType(t->base) + ", " + std::to_string(OrdLow(t->index)) + ", " +
@@ -301,7 +301,7 @@ std::string Emitter::cppType(const Type *t) const {
 
 void Emitter::emitTypeDefinition(const Type *t, const std::string &name) {
   if (t->kind == TypeKind::Enum) {
-    std::string s = "enum " + name + " : std::uint8_t { ";
+    std::string s = "enum " + name + (EnumBytes(t) > 1 ? " : std::uint16_t { " : " : std::uint8_t { ");
     for (std::size_t i = 0; i < t->enumerators.size(); ++i)
       s += (i ? ", " : "") + CppName(t->enumerators[i]);
     w_.line(s + " };");
@@ -419,10 +419,10 @@ void Emitter::emitConst(const ast::ConstDecl &d, DeclMode mode) {
   if (s.typedConstant) {
     if (mode == DeclMode::Interface) {
       declareAnonymous(s.type, s.name);
-      w_.line("extern " + cppType(s.type) + " " + name + ";");
+      w_.line("extern " + varType(s) + " " + name + ";");
       return;
     }
-    w_.line(std::string(local ? "static " : "") + cppType(s.type) + " " + name + " = " +
+    w_.line(std::string(local ? "static " : "") + varType(s) + " " + name + " = " +
             initializer(*d.value, s.type) + ";");
     return;
   }
@@ -440,7 +440,7 @@ void Emitter::emitConst(const ast::ConstDecl &d, DeclMode mode) {
     w_.line("constexpr " + cppType(t) + " " + name + " = " + expr(*d.value).text + ";");
     return;
   } else {
-    type = cppType(t);
+    type = valueType(t);
   }
   std::string value = ContainsCall(*d.value, p_) || IsCharLike(t) ? constant(s.value, t).text
                                                                    : expr(*d.value).text;
@@ -647,7 +647,7 @@ void Emitter::emitTypeInner(const ast::TypeDecl &d) {
     w_.line("using " + name + " = " + cppType(&copy) + ";");
     return;
   }
-  w_.line("using " + name + " = " + cppType(t) + ";");
+  w_.line("using " + name + " = " + valueType(t) + ";");
 }
 
 void Emitter::emitVar(const ast::VarDecl &d, DeclMode mode) {
@@ -660,10 +660,19 @@ void Emitter::emitVar(const ast::VarDecl &d, DeclMode mode) {
   const auto &syms = it->second;
   if (mode != DeclMode::InterfaceDefinitions)
     declareAnonymous(syms[0]->type, syms[0]->name);
-  const std::string type = cppType(syms[0]->type);
+  const std::string type = varType(*syms[0]);
   if (mode == DeclMode::Interface) {
     for (const Symbol *sym : syms)
       w_.line("extern " + type + (type.back() == '*' ? "" : " ") + CppName(sym->name) + ";");
+    return;
+  }
+  // variables of one declaration held differently (one of them addressed): one line each
+  bool mixed = false;
+  for (const Symbol *sym : syms)
+    mixed = mixed || varType(*sym) != type;
+  if (mixed) {
+    for (const Symbol *sym : syms)
+      w_.line(varType(*sym) + " " + CppName(sym->name) + "{};");
     return;
   }
   // `T *a, b` would make b a T: pointer types get one declaration per name
@@ -695,7 +704,7 @@ std::string Emitter::paramTypeOf(const Param &p) const {
     return "const " + cppType(p.type) + " &";
   if (p.mode == Param::Mode::Var)
     return cppType(p.type) + " &";
-  return cppType(p.type);
+  return heldType(p.type); // a value parameter is held as a value (see shadowedParam)
 }
 
 // A procedural type: `R (declarator)(params)` (declarator "*" or "*name"), or std::add_pointer_t<R(params)> when there is
@@ -704,7 +713,7 @@ std::string Emitter::procType(const Type *t, const std::string &declarator) cons
   std::string params;
   for (std::size_t i = 0; i < t->params.size(); ++i)
     params += (i ? ", " : "") + paramTypeOf(t->params[i]);
-  const std::string result = t->result ? cppType(t->result) : "void";
+  const std::string result = t->result ? valueType(t->result) : "void";
   if (declarator.empty())
     return "std::add_pointer_t<" + result + "(" + params + ")>";
   return result + " (" + declarator + ")(" + params + ")";
@@ -720,9 +729,18 @@ void Emitter::emitRecordFields(const Type *t, const std::vector<int> &prefix) {
   for (const Field &f : t->fields) {
     if (!starts(f, prefix))
       continue;
-    if (f.variant.size() == prefix.size())
-      w_.line(cppType(f.type) + " " + CppName(f.name) + ";");
-    else
+    if (f.variant.size() == prefix.size()) {
+      // a field named as its type (`Color: Color`): the type qualified, or C++ would see the
+      // name change meaning inside the struct
+      const std::string name = CppName(f.name);
+      std::string type = cppType(f.type);
+      if (type == name || type == "pas::Packed<" + name + ">") {
+        qualifyAll_ = true;
+        type = cppType(f.type);
+        qualifyAll_ = false;
+      }
+      w_.line(type + " " + name + ";");
+    } else
       maxVariant = std::max(maxVariant, f.variant[prefix.size()]);
   }
   if (maxVariant < 0)
@@ -789,17 +807,17 @@ std::string Emitter::paramList(const Routine &r) {
     const Param &p = r.params[i];
     if (i)
       s += ", ";
-    const std::string t = paramType(p);
+    const std::string t = r.external ? externalParamType(p) : paramType(p);
     s += t;
     if (t.back() != '&')
       s += " ";
-    s += CppName(p.name);
+    s += CppName(p.name) + (shadowedParam(r, i) ? "_value" : "");
   }
   return s;
 }
 
 std::string Emitter::functionType(const Routine &r) {
-  std::string s = (r.result ? cppType(r.result) : std::string("void")) + "(";
+  std::string s = (r.result ? valueType(r.result) : std::string("void")) + "(";
   for (std::size_t i = 0; i < r.params.size(); ++i) {
     const Param &p = r.params[i];
     if (i)
@@ -824,7 +842,7 @@ void Emitter::emitRoutine(const ast::RoutineDecl &d) {
     emitMethod(d, r);
     return;
   }
-  const std::string head = (r.result ? cppType(r.result) : std::string("void")) + " " +
+  const std::string head = (r.result ? valueType(r.result) : std::string("void")) + " " +
                            CppName(r.name) + "(" + paramList(r) + ")";
   if (!d.body) {
     w_.line(head + ";");
@@ -843,7 +861,7 @@ void Emitter::emitExternal(const Routine &r) {
     return;
   const bool foreign = !r.externalNs.empty() && r.externalNs != ns_;
   qualifyAll_ = foreign; // the types are named from outside the unit's namespace
-  std::string proto = (r.result ? cppType(r.result) : std::string("void")) + " " +
+  std::string proto = (r.result ? valueType(r.result) : std::string("void")) + " " +
                       r.externalName + "(" + paramList(r) + ");";
   qualifyAll_ = false;
   if (r.linkedBgiFile) // its address goes to RegisterBGIdriver/RegisterBGIfont, built in
@@ -868,7 +886,7 @@ void Emitter::emitNestedRoutine(const ast::RoutineDecl &d) {
   const Routine &r = *it->second;
   const std::string name = CppName(r.name);
   const std::string lambda = "[&](" + paramList(r) + ") -> " +
-                             (r.result ? cppType(r.result) : std::string("void"));
+                             (r.result ? valueType(r.result) : std::string("void"));
   if (!d.body) {
     w_.line("std::function<" + functionType(r) + "> " + name + ";");
     return;
@@ -892,7 +910,12 @@ void Emitter::emitRoutineBody(const ast::RoutineDecl &d, const Routine &r) {
   if (r.method && r.method->kind == Method::Kind::Constructor)
     w_.line("bool " + CppName(r.name) + "_result = true; // false after Fail");
   else if (r.result)
-    w_.line(cppType(r.result) + " " + CppName(r.name) + "_result{};");
+    w_.line(heldType(r.result) + " " + CppName(r.name) + "_result{};");
+  // value parameters whose bytes are seen: in TP's storage layout (shadowedParam)
+  for (std::size_t i = 0; i < r.params.size(); ++i)
+    if (shadowedParam(r, i))
+      w_.line(cppType(r.params[i].type) + " " + CppName(r.params[i].name) + " = " +
+              CppName(r.params[i].name) + "_value;");
   emitDecls(d.body->decls, true);
   if (d.body->body) {
     comments(*d.body->body);

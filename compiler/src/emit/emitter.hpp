@@ -131,8 +131,29 @@ private:
   std::string objectInitializer(const ast::RecordInit &init, const sema::Type *obj);
   std::string constructorArgs(const ast::Expr &second, const sema::Routine &r);
 
-  // ---- types
+  // ---- types (emit_decl.cpp; emit_layout.cpp: TP's data layout)
+  // The C++ type of a Pascal variable of type t (a field, an element, a variable, a
+  // parameter, a pointer's target): in TP's layout a multi-byte scalar's storage type.
   std::string cppType(const sema::Type *t) const;
+  // The C++ type of a value of type t (casts, constants, function results).
+  std::string valueType(const sema::Type *t) const;
+  // A variable of type t held as a value (nothing sees its bytes): a multi-byte number's
+  // plain C++ type, pas::RoundedReal for a real; cppType(t) for every other type.
+  std::string heldType(const sema::Type *t) const;
+  // The C++ type of variable s: heldType unless its bytes are seen (Symbol::addressed) or it
+  // is in a unit's interface, cppType then.
+  std::string varType(const sema::Symbol &s) const;
+  // A value parameter held as a value but seen through its address inside the routine: the
+  // C++ parameter is NAME_value, copied into a storage-typed NAME first.
+  bool shadowedParam(const sema::Routine &r, std::size_t i) const;
+  // An external routine's parameter: C++'s natural types (a value, `T &` for var), whatever
+  // the layout; a var argument held in a storage type goes through pas::InOut.
+  std::string externalParamType(const sema::Param &p) const;
+  // The argument for parameter p of external routine r.
+  std::string externalArgument(const ast::Expr &e, const sema::Param *p);
+  // e as an operand TP sees as a 6-byte real (a comparison's, Trunc's, Sqrt's): rounded to
+  // the 48-bit real unless it is a real variable already (emit_layout.cpp).
+  std::string real48Operand(const ast::Expr &e, int prec);
   std::string intType(sema::IntKind k) const;
   std::string symbolName(const sema::Symbol &s) const;
   // issue 3

@@ -1,7 +1,10 @@
-// The frame algebra of the roopl unit on Eigen: every routine maps the Pascal `matrix`
-// (row-major pas::Array<pas::Array<real, 1, 4>, 1, 4>, see runtime/include/roopl/rt/array.hpp)
-// in place with Eigen::Map, so what a program writes into `location^[i, j]` is exactly what
-// these routines compute with, and their results are what it reads back.
+// The frame algebra of the roopl unit on Eigen. The Pascal `matrix` holds TP's 6-byte reals
+// (pas::Real48, row-major), which Eigen cannot map: every routine loads the sixteen elements
+// into an Eigen::Matrix4d (exact: a 6-byte real is a double), computes in double and stores
+// the result back, each element rounded to the 6-byte real as a Pascal assignment would
+// round it. So what a program writes into `location^[i, j]` is exactly what these routines
+// compute with, and their results are what it reads back (README.md: the cost). A program in
+// the native layout has double matrices; the same algorithms serve it (NativeMatrix).
 #include "roopl_rt.hpp"
 
 #include <cmath>
@@ -13,7 +16,6 @@ namespace roopl::rt {
 namespace {
 
 using RowMajor4 = Eigen::Matrix<double, 4, 4, Eigen::RowMajor>;
-using Map4 = Eigen::Map<RowMajor4>;
 
 // Below this, sin(theta) counts as 0 in ToEuler: far above the rounding noise of a frame built
 // with theta = 0 or pi (about 1e-16) and far below any orientation a program means.
@@ -24,26 +26,35 @@ constexpr double kSingular = 1e-10;
 constexpr double kEqualTolerance = 1e-6;
 constexpr double kPrintZero = 0.00005 * (1 + 1e-9);
 
-Map4 View(Matrix *m) { return Map4(m->data()->data()); }
+template <class M> RowMajor4 Load(const M *m) {
+  RowMajor4 r;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j)
+      r(i, j) = (*m)[i + 1][j + 1];
+  return r;
+}
 
-} // namespace
+template <class M> void Store(M *m, const RowMajor4 &r) {
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j)
+      (*m)[i + 1][j + 1] = r(i, j);
+}
 
-Matrix *NewMatrix() { return new Matrix; }
-
-void SetEuler(Matrix *M, pas::real px, pas::real py, pas::real pz, pas::real fi, pas::real theta,
-              pas::real psi) {
+template <class M> void SetEulerOf(M *out, double px, double py, double pz, double fi,
+                                   double theta, double psi) {
   const Eigen::Affine3d t = Eigen::Translation3d(px, py, pz) *
                             Eigen::AngleAxisd(fi, Eigen::Vector3d::UnitZ()) *
                             Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitY()) *
                             Eigen::AngleAxisd(psi, Eigen::Vector3d::UnitZ());
-  Map4 m = View(M);
-  m = t.matrix();
+  RowMajor4 m = t.matrix();
   m.row(3) << 0, 0, 0, 1; // exact, whatever the rounding of the product above
+  Store(out, m);
 }
 
-void ToEuler(Matrix *M, pas::real &px, pas::real &py, pas::real &pz, pas::real &fi,
-             pas::real &theta, pas::real &psi) {
-  const Map4 m = View(M);
+template <class M>
+void ToEulerOf(const M *in, double &px, double &py, double &pz, double &fi, double &theta,
+               double &psi) {
+  const RowMajor4 m = Load(in);
   px = m(0, 3);
   py = m(1, 3);
   pz = m(2, 3);
@@ -62,31 +73,22 @@ void ToEuler(Matrix *M, pas::real &px, pas::real &py, pas::real &pz, pas::real &
   psi = std::atan2(m(2, 1), -m(2, 0));
 }
 
-void Invert(Matrix *M) {
-  Map4 m = View(M);
+template <class M> void InvertOf(M *M_) {
+  RowMajor4 m = Load(M_);
   const Eigen::Matrix3d rt = m.topLeftCorner<3, 3>().transpose();
   const Eigen::Vector3d p = -(rt * m.topRightCorner<3, 1>());
   m.topLeftCorner<3, 3>() = rt;
   m.topRightCorner<3, 1>() = p;
   m.row(3) << 0, 0, 0, 1;
+  Store(M_, m);
 }
 
-void LeftMultiply(Matrix *M, Matrix *F) {
-  Map4 m = View(M);
-  m = View(F) * m; // Eigen evaluates the product into a temporary: F may be M itself
+template <class M> bool EqualOf(const M *a, const M *b) {
+  return ((Load(a) - Load(b)).cwiseAbs().array() <= kEqualTolerance).all();
 }
 
-void RightMultiply(Matrix *M, Matrix *F) {
-  Map4 m = View(M);
-  m = m * View(F);
-}
-
-bool Equal(Matrix *A, Matrix *B) {
-  return ((View(A) - View(B)).cwiseAbs().array() <= kEqualTolerance).all();
-}
-
-void WriteLocation(pas::Text &f, Matrix *M) {
-  const Map4 m = View(M);
+template <class M> void WriteLocationOf(pas::Text &f, const M *in) {
+  const RowMajor4 m = Load(in);
   for (int i = 0; i < 4; ++i) {
     for (int j = 0; j < 4; ++j) {
       const double v = std::abs(m(i, j)) < kPrintZero ? 0.0 : m(i, j);
@@ -95,5 +97,44 @@ void WriteLocation(pas::Text &f, Matrix *M) {
     pas::Writeln(f);
   }
 }
+
+} // namespace
+
+void NewMatrix(Matrix *&M) { M = new Matrix; }
+void NewMatrix(NativeMatrix *&M) { M = new NativeMatrix; }
+
+void SetEuler(Matrix *M, pas::real px, pas::real py, pas::real pz, pas::real fi,
+              pas::real theta, pas::real psi) {
+  SetEulerOf(M, px, py, pz, fi, theta, psi);
+}
+void SetEuler(NativeMatrix *M, pas::real px, pas::real py, pas::real pz, pas::real fi,
+              pas::real theta, pas::real psi) {
+  SetEulerOf(M, px, py, pz, fi, theta, psi);
+}
+
+void ToEuler(Matrix *M, pas::real &px, pas::real &py, pas::real &pz, pas::real &fi,
+             pas::real &theta, pas::real &psi) {
+  ToEulerOf(M, px, py, pz, fi, theta, psi);
+}
+void ToEuler(NativeMatrix *M, pas::real &px, pas::real &py, pas::real &pz, pas::real &fi,
+             pas::real &theta, pas::real &psi) {
+  ToEulerOf(M, px, py, pz, fi, theta, psi);
+}
+
+void Invert(Matrix *M) { InvertOf(M); }
+void Invert(NativeMatrix *M) { InvertOf(M); }
+
+// (Load evaluates the product into a temporary: F may be M itself)
+void LeftMultiply(Matrix *M, Matrix *F) { Store(M, Load(F) * Load(M)); }
+void LeftMultiply(NativeMatrix *M, NativeMatrix *F) { Store(M, Load(F) * Load(M)); }
+
+void RightMultiply(Matrix *M, Matrix *F) { Store(M, Load(M) * Load(F)); }
+void RightMultiply(NativeMatrix *M, NativeMatrix *F) { Store(M, Load(M) * Load(F)); }
+
+bool Equal(Matrix *A, Matrix *B) { return EqualOf(A, B); }
+bool Equal(NativeMatrix *A, NativeMatrix *B) { return EqualOf(A, B); }
+
+void WriteLocation(pas::Text &f, Matrix *M) { WriteLocationOf(f, M); }
+void WriteLocation(pas::Text &f, NativeMatrix *M) { WriteLocationOf(f, M); }
 
 } // namespace roopl::rt

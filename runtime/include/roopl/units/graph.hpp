@@ -11,6 +11,7 @@
 #pragma once
 
 #include <roopl/rt/array.hpp>
+#include <roopl/rt/packed.hpp>
 #include <roopl/rt/string.hpp>
 #include <roopl/rt/types.hpp>
 #include <roopl/rt/untyped.hpp>
@@ -76,39 +77,46 @@ inline constexpr pas::integer NormalPut = 0, CopyPut = 0, XORPut = 1, OrPut = 2,
 
 inline constexpr pas::integer MaxColors = 15;
 
+// The records have TP's packed layout, as roopc gives records a program declares
+// (docs/codegen.md, "Data layout"): multi-byte fields are pas::Packed (alignment 1), so
+// SizeOf is TP's (ViewPortType 9 bytes) and a field goes to a var parameter as any record's.
 struct PaletteType {
   pas::byte Size;
   pas::Array<pas::shortint, 0, 15> Colors;
 };
 struct LineSettingsType {
-  pas::word LineStyle;
-  pas::word Pattern;
-  pas::word Thickness;
+  pas::Packed<pas::word> LineStyle;
+  pas::Packed<pas::word> Pattern;
+  pas::Packed<pas::word> Thickness;
 };
 struct TextSettingsType {
-  pas::word Font;
-  pas::word Direction;
-  pas::word CharSize;
-  pas::word Horiz;
-  pas::word Vert;
+  pas::Packed<pas::word> Font;
+  pas::Packed<pas::word> Direction;
+  pas::Packed<pas::word> CharSize;
+  pas::Packed<pas::word> Horiz;
+  pas::Packed<pas::word> Vert;
 };
 struct FillSettingsType {
-  pas::word Pattern;
-  pas::word Color;
+  pas::Packed<pas::word> Pattern;
+  pas::Packed<pas::word> Color;
 };
 using FillPatternType = pas::Array<pas::byte, 1, 8>;
 struct PointType {
-  pas::integer X, Y;
+  pas::Packed<pas::integer> X, Y;
 };
 struct ViewPortType {
-  pas::integer X1, Y1, X2, Y2;
+  pas::Packed<pas::integer> X1, Y1, X2, Y2;
   bool Clip;
 };
 struct ArcCoordsType {
-  pas::integer X, Y;
-  pas::integer XStart, YStart;
-  pas::integer XEnd, YEnd;
+  pas::Packed<pas::integer> X, Y;
+  pas::Packed<pas::integer> XStart, YStart;
+  pas::Packed<pas::integer> XEnd, YEnd;
 };
+
+static_assert(sizeof(ViewPortType) == 9 && sizeof(PaletteType) == 17 &&
+                  sizeof(ArcCoordsType) == 12 && sizeof(TextSettingsType) == 10,
+              "the Graph unit's records have TP's sizes");
 
 /// TP's heap hooks of the unit; kept for programs that set them, never called.
 extern void *GraphGetMemPtr;

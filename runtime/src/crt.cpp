@@ -7,6 +7,7 @@
 // tracked). Keys come from dosmachine/keyboard.cpp: #0 + the PC's scan code for cursor and
 // function keys, #13 for Enter, #26 at the end of a redirected input.
 #include "dosmachine/machine.hpp"
+#include "input_wait.hpp"
 #include "state.hpp"
 
 #include <roopl/units/crt.hpp>
@@ -188,6 +189,7 @@ pas::Char ReadKey() {
     c.pending_scan = -1;
     return static_cast<pas::Char>(s);
   }
+  pas::detail::notify_input_wait(); // Graph saves or shows the picture the user looks at
   pas::pc::safe_point();
   screen::render();
   std::uint16_t key = pas::pc::keyboard::read();

@@ -6,6 +6,7 @@
 // Writeln writes a bare LF.
 #include "dosmachine/machine.hpp"
 #include "fileio.hpp"
+#include "input_wait.hpp"
 #include "realfmt.hpp"
 #include "state.hpp"
 
@@ -78,8 +79,10 @@ bool begin_io(IOArg &a, bool out) {
       fail(NotOpenForInput);
       return false;
     }
-    if (!out && f.std_ == FileRec::Std::In)
+    if (!out && f.std_ == FileRec::Std::In) {
       std::fflush(stdout); // a prompt written before Readln shows, as on TP's console
+      notify_input_wait(); // Graph saves or shows the picture the user looks at
+    }
   }
   return true;
 }

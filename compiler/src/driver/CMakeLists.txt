@@ -6,7 +6,7 @@ target_include_directories(roopc PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..
 configure_file(roopc_version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/roopc_version.hpp
                @ONLY)
 target_link_libraries(roopc PRIVATE roopc_parse roopc_sema roopc_emit CLI11::CLI11)
-# The built-in units (crt, dos, printer, roopl: Pascal sources) of the source tree; an installed
+# The built-in units (crt, dos, graph, printer, roopl: Pascal sources) of the source tree; an installed
 # roopc reads <prefix>/share/roopl/units.
 target_compile_definitions(roopc PRIVATE
   ROOPC_BUILD_UNITS_DIR="${PROJECT_SOURCE_DIR}/runtime/units")
@@ -30,4 +30,8 @@ endif()
 # The roopl unit's archive (runtime/src/roopl) sits beside libroopl_rt.a; roopc build links it.
 if(TARGET roopl_unit)
   add_dependencies(roopc roopl_unit)
+endif()
+# The Graph unit's archive (runtime/src/graph) sits there too.
+if(TARGET roopl_graph)
+  add_dependencies(roopc roopl_graph)
 endif()

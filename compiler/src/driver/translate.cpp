@@ -100,7 +100,8 @@ bool IsSystemUnit(const std::string &lower) { return lower == "system"; }
 // built-in unit directory) only tells sema what they declare; the translation includes this
 // header instead of translating them (docs/codegen.md, "Units").
 std::string RuntimeHeaderOf(const std::string &lower) {
-  if (lower == "crt" || lower == "dos" || lower == "strings" || lower == "windos")
+  if (lower == "crt" || lower == "dos" || lower == "strings" || lower == "windos" ||
+      lower == "graph")
     return "roopl/units/" + lower + ".hpp";
   return {};
 }
@@ -111,7 +112,9 @@ std::string LowerCase(std::string s) {
   return s;
 }
 
-// Finds NAME.pas (in any letter case) in the folders, in order.
+// Finds NAME.pas (in any letter case) in the folders, in order; a name longer than DOS's
+// eight characters is also looked for by its first eight, as TP looked for its file
+// (`uses LitClavier` reads LITCLAVI.PAS).
 std::string FindUnitFile(const std::string &name, const std::string &inFile,
                          const std::vector<fs::path> &dirs) {
   std::error_code ec;
@@ -265,7 +268,7 @@ private:
   diag::DiagnosticEngine &diags_;
   const parse::ParseOptions &popts_;
   std::vector<fs::path> dirs_;
-  fs::path builtinDir_; // the built-in units (crt, dos, printer, roopl), searched last
+  fs::path builtinDir_; // the built-in units (crt, dos, graph, printer, roopl), searched last
   sema::DataLayout layout_;
   std::vector<std::string> inProgress_;
   std::vector<const ast::Module *> inProgressModules_;

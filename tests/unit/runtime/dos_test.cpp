@@ -51,7 +51,7 @@ TEST(Dos, DateAndTimeAreSane) {
 class DosFiles : public testing::Test {
 protected:
   void SetUp() override {
-    dir = testing::TempDir() + "rt_dos";
+    dir = testing::TempDir() + "rt_dos_" + std::to_string(getpid()); // cases run in parallel
     fs::remove_all(dir);
     fs::create_directories(dir + "/SUB");
     for (const char *n : {"ONE.PAS", "two.pas", "three.txt", "README", ".hidden"})

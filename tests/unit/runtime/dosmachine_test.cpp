@@ -197,7 +197,8 @@ TEST(Interrupts, CtrlCReachesTheHookedVectorAtASafePoint) {
 class Drives : public testing::Test {
 protected:
   void SetUp() override {
-    base = testing::TempDir() + "rt_drives";
+    // one tree per process: ctest runs the cases of this fixture in parallel
+    base = testing::TempDir() + "rt_drives_" + std::to_string(getpid());
     fs::remove_all(base);
     fs::create_directories(base + "/c/data/sub");
     fs::create_directories(base + "/d/tools");

@@ -528,8 +528,8 @@ void Checker::checkRoutineDecl(const ast::RoutineDecl &d) {
     r->symbol = s;
     if (h.kind == ast::RoutineKind::Function && !h.result)
       diags_.Report(h.name.loc, DiagId::missing_result_type, h.name.name);
-    if (h.directives.forward || !d.body) {
-      r->forward = true;
+    if (h.directives.forward || (!d.body && !h.directives.inline_)) {
+      r->forward = true; // (an inline routine's machine code is its body: reported by the parser)
       if (r->level > 1)
         r->calledBeforeDefined = true; // a nested forward routine needs the std::function form
     }

@@ -67,6 +67,13 @@ type
     Year, Month, Day, Hour, Min, Sec: Word;
   end;
 
+  { the Dos unit's Registers under WinDos's name (the C++ type is dos::Registers) }
+  TRegisters = record
+    case Integer of
+      0: (AX, BX, CX, DX, BP, SI, DI, DS, ES, Flags: Word);
+      1: (AL, AH, BL, BH, CL, CH, DL, DH: Byte);
+  end;
+
 var
   DosError: Integer;
 
@@ -99,6 +106,11 @@ procedure RemoveDir(Dir: PChar); external 'windos::RemoveDir';
 function GetArgCount: Integer; external 'windos::GetArgCount';
 function GetArgStr(Dest: PChar; Index: Integer; MaxLen: Word): PChar; external 'windos::GetArgStr';
 function GetEnvVar(VarName: PChar): PChar; external 'windos::GetEnvVar';
+{ the DOS machine's services and vectors, as the Dos unit's (docs/dos.md) }
+procedure Intr(IntNo: Byte; var Regs: TRegisters); external 'dos::Intr';
+procedure MsDos(var Regs: TRegisters); external 'dos::MsDos';
+procedure GetIntVec(IntNo: Byte; var Vector: Pointer); external 'dos::GetIntVec';
+procedure SetIntVec(IntNo: Byte; Vector: Pointer); external 'dos::SetIntVec';
 
 implementation
 

@@ -9,6 +9,7 @@
 #include <roopl/rt/array.hpp>
 #include <roopl/rt/text.hpp>
 #include <roopl/rt/types.hpp>
+#include <roopl/units/dos.hpp>
 
 namespace windos {
 
@@ -28,6 +29,8 @@ using TFileRec = pas::FileRecView;
 using TTextBuf = pas::TextBuf;
 using PTextBuf = pas::TextBuf *;
 using TTextRec = pas::TextRecView;
+/// TRegisters is the Dos unit's Registers; Intr, MsDos, GetIntVec and SetIntVec are dos::'s.
+using TRegisters = dos::Registers;
 
 struct TSearchRec {
   pas::Array<pas::byte, 1, 21> Fill; // the search's state, as the Dos unit keeps it

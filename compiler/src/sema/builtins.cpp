@@ -174,7 +174,7 @@ BuiltinCheck CheckBuiltinCall(const BuiltinInfo &info, std::span<const Type *con
       return Mismatch(0, "'string'", args[0], types);
     return Ok(types.integer(IntKind::Integer));
   case BuiltinShape::StringOfStringIntInt:
-    if (!IsError(args[0]) && !IsStringLike(args[0]))
+    if (!IsError(args[0]) && !IsStringValue(args[0]))
       return Mismatch(0, "'string'", args[0], types);
     for (int i = 1; i < 3; ++i)
       if (!IsError(args[i]) && !IsIntegerLike(args[i]))
@@ -182,12 +182,12 @@ BuiltinCheck CheckBuiltinCall(const BuiltinInfo &info, std::span<const Type *con
     return Ok(types.string255());
   case BuiltinShape::ByteOfStringString:
     for (int i = 0; i < 2; ++i)
-      if (!IsError(args[i]) && !IsStringLike(args[i]))
+      if (!IsError(args[i]) && !IsStringValue(args[i]))
         return Mismatch(i, "'string'", args[i], types);
     return Ok(types.integer(IntKind::Byte));
   case BuiltinShape::StringOfStrings:
     for (int i = 0; i < n; ++i)
-      if (!IsError(args[i]) && !IsStringLike(args[i]))
+      if (!IsError(args[i]) && !IsStringValue(args[i]))
         return Mismatch(i, "'string'", args[i], types);
     return Ok(types.string255());
   case BuiltinShape::CharOfChar:

@@ -486,7 +486,7 @@ const Type *Checker::checkBinary(const ast::BinaryExpr &e, ExprInfo &info) {
       result = types_.integer(ArithIntKind(IntKindOf(lt), IntKindOf(rt)));
     else if (IsNumeric(lt) && IsNumeric(rt))
       result = realResult();
-    else if (e.op == ast::BinaryOp::Add && IsStringLike(lt) && IsStringLike(rt))
+    else if (e.op == ast::BinaryOp::Add && IsStringValue(lt) && IsStringValue(rt))
       result = types_.string255();
     else
       return mismatch();

@@ -135,6 +135,10 @@ Conversion AssignConversion(const Type *to, const Type *from) {
       return Conversion::CharToString;
     if (from->kind == TypeKind::String)
       return to->maxLen == from->maxLen ? Conversion::None : Conversion::StringToString;
+    // TP's packed string type (array[1..N] of Char, `packed` or not) is a string value of its
+    // N characters
+    if (IsPackedString(from))
+      return Conversion::StringToString;
     return Conversion::Incompatible;
   }
   if (to->kind == TypeKind::Pointer) {

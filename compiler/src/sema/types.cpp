@@ -127,6 +127,12 @@ bool IsStringLike(const Type *t) {
   return t && (t->kind == TypeKind::String || IsCharLike(t));
 }
 
+bool IsPackedString(const Type *t) {
+  return IsCharArray(t) && OrdLow(t->index) == 1 && OrdCount(t->index) <= 255;
+}
+
+bool IsStringValue(const Type *t) { return IsStringLike(t) || IsPackedString(t); }
+
 std::int64_t OrdLow(const Type *t) { return t ? t->lo : 0; }
 std::int64_t OrdHigh(const Type *t) { return t ? t->hi : 0; }
 std::int64_t OrdCount(const Type *t) { return OrdHigh(t) - OrdLow(t) + 1; }

@@ -154,6 +154,11 @@ bool IsStringLike(const Type *t);  // string[N], char, packed array of char coun
 bool IsError(const Type *t);
 // array[lo..hi] of char (not open): compared and written like a string, as TP does.
 bool IsCharArray(const Type *t);
+// TP's packed string type: array[1..N] of Char (`packed` or not), N <= 255: a string value of
+// its N characters for string operands and value parameters.
+bool IsPackedString(const Type *t);
+// A string, a char or a packed string: what `+`, Pos, Copy and Concat take.
+bool IsStringValue(const Type *t);
 // Strips subranges: the host type whose operations apply.
 const Type *OrdinalBase(const Type *t);
 // The value range of an ordinal type.

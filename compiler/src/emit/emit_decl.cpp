@@ -468,6 +468,8 @@ void Emitter::emitConst(const ast::ConstDecl &d, DeclMode mode) {
 }
 
 std::string Emitter::initializer(const ast::Expr &init, const Type *type) {
+  if (const ast::Expr *only = OneElementArrayInit(init, type)) // V: array[1..1] of T = (X)
+    return "{{" + initializer(*only, type->base) + "}}";
   if (const auto *arr = ast::As<ast::ArrayInit>(&init)) {
     std::string s = "{{";
     for (std::size_t i = 0; i < arr->elements.size(); ++i)

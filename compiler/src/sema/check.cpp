@@ -295,9 +295,22 @@ bool Checker::IsGlobalAddress(const ast::Expr &e) {
   return xi.ref == RefKind::Variable && xi.symbol && xi.symbol->level == 0;
 }
 
+const ast::Expr *OneElementArrayInit(const ast::Expr &init, const Type *type) {
+  const auto *par = ast::As<ast::ParenExpr>(&init);
+  if (!par || !type || type->kind != TypeKind::Array || type->openArray ||
+      OrdCount(type->index) != 1)
+    return nullptr;
+  return par->inner.get();
+}
+
 void Checker::checkTypedConstInit(const ast::Expr &init, const Type *type) {
   if (IsError(type))
     return;
+  if (const ast::Expr *only = OneElementArrayInit(init, type)) { // V: array[1..1] of T = (X)
+    infoOf(init).type = type;
+    checkTypedConstInit(*only, type->base);
+    return;
+  }
   if (const auto *arr = ast::As<ast::ArrayInit>(&init)) {
     infoOf(init).type = type;
     if (type->kind != TypeKind::Array) {

@@ -160,4 +160,8 @@ struct CheckOptions {
 CheckedProgram Check(const ast::Module &module, const SourceManager &sources,
                      diag::DiagnosticEngine &diags, const CheckOptions &options = {});
 
+// A typed constant of a one-element array type written `(X)`: the parser cannot tell it from
+// a parenthesised X and gives a ParenExpr; its element's initialiser X, or null.
+const ast::Expr *OneElementArrayInit(const ast::Expr &init, const Type *type);
+
 } // namespace roopc::sema

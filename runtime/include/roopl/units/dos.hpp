@@ -11,6 +11,7 @@
 #pragma once
 
 #include <roopl/rt/array.hpp>
+#include <roopl/rt/packed.hpp>
 #include <roopl/rt/loc.hpp>
 #include <roopl/rt/string.hpp>
 #include <roopl/rt/text.hpp>
@@ -31,17 +32,21 @@ using DirStr = pas::String<67>;
 using NameStr = pas::String<8>;
 using ExtStr = pas::String<4>;
 
+// The records have TP's packed layout, as roopc gives the records a program declares
+// (docs/codegen.md, "Data layout"): SizeOf(SearchRec) is TP's 43, and a field goes to a var
+// parameter of the program's routines as any record's field does.
 struct DateTime {
-  pas::word Year, Month, Day, Hour, Min, Sec;
+  pas::Packed<pas::word> Year, Month, Day, Hour, Min, Sec;
 };
 
 struct SearchRec {
   pas::Array<pas::byte, 1, 21> Fill; // the search's state, as TP keeps it
   pas::byte Attr;
-  pas::longint Time;
-  pas::longint Size;
+  pas::Packed<pas::longint> Time;
+  pas::Packed<pas::longint> Size;
   pas::String<12> Name;
 };
+static_assert(sizeof(DateTime) == 12 && sizeof(SearchRec) == 43, "the Dos unit's records have TP's sizes");
 
 /// FileRec(F) and TextRec(T): the runtime's view of every file variable (rt/text.hpp).
 using FileRec = pas::FileRecView;

@@ -32,16 +32,17 @@ using TTextRec = pas::TextRecView;
 /// TRegisters is the Dos unit's Registers; Intr, MsDos, GetIntVec and SetIntVec are dos::'s.
 using TRegisters = dos::Registers;
 
+// TP's packed layout, as the records a program declares (SizeOf(TSearchRec) = 43)
 struct TSearchRec {
   pas::Array<pas::byte, 1, 21> Fill; // the search's state, as the Dos unit keeps it
   pas::byte Attr;
-  pas::longint Time;
-  pas::longint Size;
+  pas::Packed<pas::longint> Time;
+  pas::Packed<pas::longint> Size;
   pas::Array<pas::Char, 0, 12> Name;
 };
 
 struct TDateTime {
-  pas::word Year, Month, Day, Hour, Min, Sec;
+  pas::Packed<pas::word> Year, Month, Day, Hour, Min, Sec;
 };
 
 /// WinDos's DosError: 0, or the DOS error code of its last routine.

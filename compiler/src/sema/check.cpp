@@ -676,36 +676,27 @@ void Checker::checkExternalDecl(const ast::RoutineDecl &d, Symbol *prev) {
   r->externalName = name;
   r->forward = false;
   r->defined = true;
-  r->linkedBgiFile = !h.directives.external_name && r->params.empty() && !r->result &&
-                     LinksOnlyBgiFiles(module_);
+  // TP's `external` without a name in a module that links object files ({$L NAME.OBJ}): the
+  // code is in the object file, which a native program cannot link. A parameterless procedure
+  // is taken for linked data (BGI drivers and fonts made by BINOBJ: its address goes to
+  // RegisterBGIdriver/RegisterBGIfont), and calling it is reported; a routine with parameters
+  // or a result is machine code, reported here. (Without {$L}, a nameless external is C++
+  // code of the unit's namespace: docs/codegen.md, "External routines".)
+  if (!h.directives.external_name && LinksObjectFiles(module_)) {
+    if (r->params.empty() && !r->result)
+      r->linkedBgiFile = true;
+    else
+      diags_.Report(h.name.loc, DiagId::object_file_routine, h.name.name);
+  }
   out_.routines[d.id] = r;
 }
 
-// Whether the module links object files ({$L NAME.OBJ}) and every one is a driver or font
-// file of Borland's Graph unit, turned into an object file by BINOBJ as TP 7's BGILINK example
-// does (CGA, EGAVGA, HERC, ATT, PC3270, IBM8514; TRIP, LITT, SANS, GOTH and the other fonts).
-bool Checker::LinksOnlyBgiFiles(const ast::Module &m) {
-  static const char *const bgi[] = {"CGA",  "EGAVGA", "HERC", "ATT",  "PC3270", "IBM8514",
-                                     "TRIP", "LITT",   "SANS", "GOTH", "BOLD",   "EURO",
-                                     "LCOM", "SCRI",   "SIMP", "TSCR"};
-  bool any = false;
-  for (const ast::Directive &d : m.directives) {
-    if (d.name != "L" || d.argument.empty() || d.argument[0] == '+' || d.argument[0] == '-')
-      continue;
-    std::string base = d.argument;
-    if (const std::size_t slash = base.find_last_of("\\/:"); slash != std::string::npos)
-      base = base.substr(slash + 1);
-    base = base.substr(0, base.find('.'));
-    for (char &c : base)
-      c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-    bool known = false;
-    for (const char *b : bgi)
-      known = known || base == b;
-    if (!known)
-      return false;
-    any = true;
-  }
-  return any;
+// Whether the module links object files ({$L NAME.OBJ}; not the {$L+}/{$L-} switch).
+bool Checker::LinksObjectFiles(const ast::Module &m) {
+  for (const ast::Directive &d : m.directives)
+    if (d.name == "L" && !d.argument.empty() && d.argument[0] != '+' && d.argument[0] != '-')
+      return true;
+  return false;
 }
 
 } // namespace roopc::sema

@@ -171,6 +171,8 @@ const Type *Checker::checkUserCall(const ast::Expr &callee, Routine *r,
   for (std::size_t i = 0; i < n; ++i)
     checkArgument(*(*args)[i], r->params[i], i, r->name);
   anyVarString_ = savedAnyVarString;
+  if (r->linkedBgiFile) // code of an object file ({$L}): check.cpp
+    diags_.Report(callee.loc, DiagId::object_code_call, r->name);
   info.ref = RefKind::RoutineCall;
   info.routine = r;
   return r->result ? r->result : types_.voidType();

@@ -31,7 +31,7 @@ private:
   void checkLabelDecl(const ast::LabelDecl &d);
   void checkRoutineDecl(const ast::RoutineDecl &d);
   void checkExternalDecl(const ast::RoutineDecl &d, Symbol *prev);
-  static bool LinksOnlyBgiFiles(const ast::Module &m);
+  static bool LinksObjectFiles(const ast::Module &m);
   // The body of routine r (a method's when `object` is set: its members are visible inside).
   void checkRoutineBody(const ast::RoutineDecl &d, Routine *r, const Type *object);
   Routine *makeRoutine(const ast::RoutineHeading &h);

@@ -279,9 +279,18 @@ TranslateResult Translate(const TranslateOptions &options, std::ostream &err) {
   const fs::path cppPath = outDir / (stem + ".cpp");
   const fs::path unitsPath = outDir / (stem + ".units.cpp");
 
+  // which record, array and object types keep TP's bytes, decided for the modules together
+  std::vector<sema::ObservedTypes::Module> modules;
+  for (const auto &u : loader.units)
+    modules.push_back({&u->checked, u->builtin});
+  modules.push_back({&checked, false});
+  const bool unitAlone = module->module_kind == ast::ModuleKind::Unit;
+  const sema::ObservedTypes observed = sema::ObservedTypes::Find(modules, unitAlone);
+
   emit::EmitOptions eopts;
   eopts.lineDirectives = options.lineDirectives;
   eopts.sourceName = DisplayPath(options.input);
+  eopts.observed = &observed;
   if (module->module_kind == ast::ModuleKind::Unit) {
     // a unit on its own: FILE.hpp (interface) and FILE.cpp, and the units it uses
     for (const auto &u : loader.units) {
@@ -290,6 +299,7 @@ TranslateResult Translate(const TranslateOptions &options, std::ostream &err) {
       emit::EmitOptions uopts;
       uopts.lineDirectives = options.lineDirectives;
       uopts.sourceName = UnitDisplayPath(*u);
+      uopts.observed = &observed;
       const emit::EmittedUnit ue = emit::EmitUnit(u->checked, sources, uopts);
       const std::string base = LowerCase(u->name);
       if (!WriteFile(outDir / (base + ".hpp"), ue.hpp, err) ||
@@ -324,6 +334,7 @@ TranslateResult Translate(const TranslateOptions &options, std::ostream &err) {
     emit::EmitOptions uopts;
     uopts.lineDirectives = options.lineDirectives;
     uopts.sourceName = UnitDisplayPath(*u);
+    uopts.observed = &observed;
     const emit::EmittedUnit e = emit::EmitUnit(u->checked, sources, uopts);
     const std::string base = LowerCase(u->name);
     if (!WriteFile(outDir / (base + ".hpp"), e.hpp, err) ||

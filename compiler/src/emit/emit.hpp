@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "sema/check.hpp"
+#include "sema/observed.hpp"
 #include "source/source_manager.hpp"
 
 namespace roopc::emit {
@@ -20,6 +21,8 @@ struct EmitOptions {
   // A unit: the file name of its own header, which its .cpp includes ("" = the unit's name
   // lower-cased + ".hpp"; the driver names it after the source file, which may differ).
   std::string ownHeader;
+  // Which record, array and object types keep TP's bytes (sema/observed.hpp); null: all.
+  const sema::ObservedTypes *observed = nullptr;
 };
 
 struct EmittedUnit {

@@ -239,6 +239,12 @@ std::string Emitter::valueType(const Type *t) const {
                       t->kind == TypeKind::Set || t->kind == TypeKind::Object ||
                       t->kind == TypeKind::Procedural || t->kind == TypeKind::File))
     return qualify(t->unit, CppName(t->name));
+  return structuralType(t);
+}
+
+std::string Emitter::structuralType(const Type *t) const {
+  if (!t)
+    return "void";
   switch (t->kind) {
   case TypeKind::Integer:
     return intType(t->intKind);
@@ -269,7 +275,7 @@ std::string Emitter::valueType(const Type *t) const {
     return valueType(b);
   }
   case TypeKind::Array:
-    return "pas::Array<" + cppType(t->base) + ", " + std::to_string(OrdLow(t->index)) + ", " +
+    return "pas::Array<" + componentType(t, t->base) + ", " + std::to_string(OrdLow(t->index)) + ", " +
            std::to_string(OrdHigh(t->index)) + ">";
   case TypeKind::Enum:
   case TypeKind::Record: {
@@ -616,35 +622,29 @@ void Emitter::emitTypeInner(const ast::TypeDecl &d) {
         (t->base->kind == TypeKind::Array || t->base->kind == TypeKind::String ||
          t->base->kind == TypeKind::Set || t->base->kind == TypeKind::Subrange ||
          t->base->kind == TypeKind::Procedural || t->base->kind == TypeKind::File)) {
-      Type base = *t->base;
-      base.declared = false;
       if (declareAheadForPointer(t->base)) {
-        w_.line("using " + name + " = " + cppType(&base) + " *;");
+        w_.line("using " + name + " = " + structuralType(t->base) + " *;");
         return;
       }
       // the target names a type still to come that C++ cannot declare ahead: the alias
       // follows the target's declaration
-      Type copy = *t;
-      copy.declared = false;
-      deferredPointers_[t->base].push_back("using " + name + " = " + cppType(&copy) + ";");
+      deferredPointers_[t->base].push_back("using " + name + " = " + structuralType(t) + ";");
       return;
     }
     if (t->kind == TypeKind::Procedural) {
       w_.line("using " + name + " = " + procType(t, "*") + ";");
       return;
     }
-    Type copy = *t;
-    copy.declared = false;
     // C++ cannot declare an alias of a pointer to a non-class type ahead of that type: the
     // alias follows the type's own declaration
     if (t->kind == TypeKind::Pointer && t->base && t->base->declared &&
         t->base->kind != TypeKind::Record && t->base->kind != TypeKind::Object &&
         t->base->unit == unit_ && t->base->declLevel == level_ &&
         !emittedTypes_.count(t->base)) {
-      deferredPointers_[t->base].push_back("using " + name + " = " + cppType(&copy) + ";");
+      deferredPointers_[t->base].push_back("using " + name + " = " + structuralType(t) + ";");
       return;
     }
-    w_.line("using " + name + " = " + cppType(&copy) + ";");
+    w_.line("using " + name + " = " + structuralType(t) + ";");
     return;
   }
   w_.line("using " + name + " = " + valueType(t) + ";");
@@ -733,10 +733,10 @@ void Emitter::emitRecordFields(const Type *t, const std::vector<int> &prefix) {
       // a field named as its type (`Color: Color`): the type qualified, or C++ would see the
       // name change meaning inside the struct
       const std::string name = CppName(f.name);
-      std::string type = cppType(f.type);
+      std::string type = componentType(t, f.type);
       if (type == name || type == "pas::Packed<" + name + ">") {
         qualifyAll_ = true;
-        type = cppType(f.type);
+        type = componentType(t, f.type);
         qualifyAll_ = false;
       }
       w_.line(type + " " + name + ";");

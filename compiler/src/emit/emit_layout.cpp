@@ -27,6 +27,15 @@ std::string Emitter::heldType(const Type *t) const {
   return valueType(t);
 }
 
+bool Emitter::tpBytes(const Type *container) const {
+  return p_.layout != DataLayout::Turbo || !options_.observed ||
+         options_.observed->tpBytes(container);
+}
+
+std::string Emitter::componentType(const Type *container, const Type *t) const {
+  return tpBytes(container) ? cppType(t) : heldType(t);
+}
+
 std::string Emitter::varType(const Symbol &s) const {
   if (s.addressed || s.exported)
     return cppType(s.type);

@@ -66,7 +66,7 @@ void Emitter::emitObjectType(const ast::ObjectType &node, const Type *t) {
         const std::size_t i = firstField[gi] + k;
         if (i >= t->fields.size())
           break;
-        const std::string type = cppType(t->fields[i].type);
+        const std::string type = componentType(t, t->fields[i].type);
         privacy(o.fieldPrivate[i]);
         w_.line(type + (type.back() == '*' ? "" : " ") + CppName(t->fields[i].name) + ";");
       }

@@ -137,6 +137,13 @@ private:
   std::string cppType(const sema::Type *t) const;
   // The C++ type of a value of type t (casts, constants, function results).
   std::string valueType(const sema::Type *t) const;
+  // valueType of t written out even when t has a name (the alias's own declaration).
+  std::string structuralType(const sema::Type *t) const;
+  // The C++ type of a field or element of type t inside `container` (a record, array or
+  // object type): TP's storage type when the program sees the container's bytes
+  // (sema/observed.hpp), the held value type otherwise.
+  std::string componentType(const sema::Type *container, const sema::Type *t) const;
+  bool tpBytes(const sema::Type *container) const;
   // A variable of type t held as a value (nothing sees its bytes): a multi-byte number's
   // plain C++ type, pas::RoundedReal for a real; cppType(t) for every other type.
   std::string heldType(const sema::Type *t) const;

@@ -6,6 +6,7 @@ add_library(roopc_sema STATIC
   check_call.cpp
   check_expr.cpp
   check_object.cpp
+  check_observed.cpp
   check_stmt.cpp
   check_system.cpp
   check_types.cpp
@@ -14,6 +15,7 @@ add_library(roopc_sema STATIC
   type_rules.cpp
   types.cpp
   layout.cpp
+  observed.cpp
 )
 target_include_directories(roopc_sema PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(roopc_sema PUBLIC roopc_ast roopc_diag roopc_source)

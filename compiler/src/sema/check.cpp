@@ -640,6 +640,15 @@ void Checker::checkExternalDecl(const ast::RoutineDecl &d, Symbol *prev) {
   r->forward = false;
   r->defined = true;
   out_.routines[d.id] = r;
+  // the C++ body was written against the types of the parameters and result: they keep
+  // TP's bytes (sema/observed.hpp)
+  if (options_.layout == DataLayout::Turbo) {
+    for (const Param &p : r->params)
+      if (p.type)
+        out_.externalTypes.push_back(p.type);
+    if (r->result)
+      out_.externalTypes.push_back(r->result);
+  }
 }
 
 } // namespace roopc::sema

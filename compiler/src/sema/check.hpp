@@ -114,6 +114,13 @@ struct CheckedProgram {
   std::string runtimeHeader;
   // The data layout the module was checked in (SizeOf's sizes; the emitter's storage types).
   DataLayout layout = DataLayout::Turbo;
+  // Record, array and object types whose bytes this module sees or whose scalar components
+  // must be in TP's storage types (check_observed.cpp); sema/observed.hpp closes them over
+  // the program.
+  std::vector<const Type *> observedTypes;
+  // The parameter and result types of the module's external routines (their C++ bodies see
+  // them; sema/observed.hpp).
+  std::vector<const Type *> externalTypes;
 
   const ExprInfo &info(const ast::Expr &e) const { return exprs[e.id]; }
   const Type *typeOfNode(const ast::TypeNode &t) const { return typeOf[t.id]; }

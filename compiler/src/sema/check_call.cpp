@@ -297,6 +297,9 @@ const Type *Checker::checkBuiltinCall(const ast::Expr &callee, const BuiltinInfo
           (b.shape == BuiltinShape::MoveShape && i <= 1) ||
           (b.shape == BuiltinShape::BlockShape && i == 1))
         markAddressed(a);
+      // GetMem(p, n): p^ is as many bytes as the program says
+      if (b.shape == BuiltinShape::GetMemShape && i == 0 && t && t->kind == TypeKind::Pointer)
+        markObserved(t->base);
     }
   }
   BuiltinCheck c = CheckBuiltinCall(b, argTypes, types_);

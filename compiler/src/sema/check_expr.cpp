@@ -108,6 +108,7 @@ bool Checker::checkAssignable(const ast::Expr &e, const Type *to, std::string_vi
     diags_.Report(e.loc, DiagId::type_mismatch, quote(to), quote(from));
     return false;
   }
+  markPointerConversion(to, from); // (through an untyped pointer: check_observed.cpp)
   ExprInfo &i2 = infoOf(e);
   i2.conversion = c;
   i2.convertedTo = to;

@@ -168,8 +168,12 @@ void Checker::checkArgument(const ast::Expr &a, const Param &p, std::size_t i,
   const Type *at = checkExpr(a);
   noProcCall_ = savedNoCall;
   procTargetExpr_ = savedTarget;
-  if (!p.type || p.mode == Param::Mode::Var)
+  if (!p.type)
     markAddressed(a);
+  else if (p.mode == Param::Mode::Var)
+    markVarArgument(a);
+  if (p.type && p.type->kind == TypeKind::Array && p.type->openArray)
+    markOpenArrayArgument(a);
   if (!p.type) {
     // untyped var/const parameter: any variable (const: any variable or typed constant)
     const ExprInfo &ai = infoOf(a);
@@ -316,6 +320,7 @@ const Type *Checker::checkSystemBuiltin(const ast::Expr &callee, const BuiltinIn
   if (IsError(t))
     return types_.error();
   const Type *r = types_.integer(IntKind::Integer);
+  markObserved(t); // (GetMem(p, SizeOf(T)) must agree with the C++ type)
   if (!(t->kind == TypeKind::Array && t->openArray))
     if (auto l = CppLayout(t))
       info.value = ConstValue::Ordinal(l->size, r);
@@ -333,12 +338,15 @@ const Type *Checker::checkOtherTypecast(const ast::Expr &callee, const Type *tar
                     from->kind == TypeKind::Nil;
   if (ptrT && ptrF) {
     info.ref = RefKind::Typecast;
+    markPointerConversion(target, from);
     return target;
   }
   const ExprInfo &ai = infoOf(arg);
   const bool variable = ai.assignable || ai.ref == RefKind::Parameter;
-  if (variable)
+  if (variable) {
     markAddressed(arg); // (T(x) of a variable sees its bytes)
+    markObserved(target);
+  }
   if (variable && from->kind == TypeKind::Void) {
     info.ref = RefKind::VarTypecast; // an untyped parameter seen as T
     info.assignable = true;
@@ -362,6 +370,7 @@ void Checker::markAddressed(const ast::Expr &a) {
   if (ai.symbol && (ai.ref == RefKind::Variable || ai.ref == RefKind::Parameter) &&
       (ai.symbol->kind == Symbol::Kind::Variable || ai.symbol->kind == Symbol::Kind::Parameter))
     ai.symbol->addressed = true;
+  markBytesObserved(a);
 }
 
 // ---- C++ layout (sema/layout.cpp) ----------------------------------------------------------

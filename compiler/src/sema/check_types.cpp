@@ -43,8 +43,10 @@ void Checker::checkFieldList(const ast::FieldList &fields, Type *record) {
       record->fields.push_back(Field{n.name, ft, {}});
     }
   }
-  if (fields.variant)
+  if (fields.variant) {
     checkVariantPart(*fields.variant, record, {});
+    markObserved(record); // the variants overlay each other's bytes
+  }
 }
 
 void Checker::resolvePendingPointers() {
@@ -218,6 +220,7 @@ const Type *Checker::resolveTypeUncached(const ast::TypeNode &t) {
                       quote(r->base));
         return types_.error();
       }
+      markObserved(r->base); // a typed file holds TP's records
     }
     return r;
   }

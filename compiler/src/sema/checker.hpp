@@ -159,6 +159,24 @@ private:
   void checkVariantPart(const ast::VariantPart &v, Type *record, std::vector<int> path);
   // The variable `a` names (a name, not a field or an element) is seen through its address.
   void markAddressed(const ast::Expr &a);
+
+  // ---- check_observed.cpp: the types whose bytes the program sees (sema/observed.hpp)
+  // t (a record, array or object type) keeps TP's bytes.
+  void markObserved(const Type *t);
+  // The bytes of the variable e are seen (@, Move, typecasts...): its type, and the container
+  // of a scalar field or element, keep TP's bytes.
+  void markBytesObserved(const ast::Expr &e);
+  // e (a field or element of a multi-byte scalar type) must be in TP's storage type: its
+  // container keeps TP's bytes.
+  void markComponentStorage(const ast::Expr &e);
+  const Type *containerOf(const ast::Expr &e);
+  // a is passed to a typed `var` parameter (a reference to TP's storage type).
+  void markVarArgument(const ast::Expr &a);
+  // a is passed to an open array parameter (a view of TP's storage types).
+  void markOpenArrayArgument(const ast::Expr &a);
+  // A pointer of type `from` becomes one of type `to` (an assignment, a cast).
+  void markPointerConversion(const Type *to, const Type *from);
+  std::unordered_set<const Type *> observedSeen_;
   // The C++ layout of t in the module's data layout (layout.hpp).
   std::optional<Layout> CppLayout(const Type *t) const;
   std::optional<Layout> RecordLayout(const Type *t, const std::vector<int> &prefix) const;

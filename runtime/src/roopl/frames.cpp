@@ -102,12 +102,17 @@ template <class M> void WriteLocationOf(pas::Text &f, const M *in) {
 
 void NewMatrix(Matrix *&M) { M = new Matrix; }
 void NewMatrix(NativeMatrix *&M) { M = new NativeMatrix; }
+void NewMatrix(HeldMatrix *&M) { M = new HeldMatrix; }
 
 void SetEuler(Matrix *M, pas::real px, pas::real py, pas::real pz, pas::real fi,
               pas::real theta, pas::real psi) {
   SetEulerOf(M, px, py, pz, fi, theta, psi);
 }
 void SetEuler(NativeMatrix *M, pas::real px, pas::real py, pas::real pz, pas::real fi,
+              pas::real theta, pas::real psi) {
+  SetEulerOf(M, px, py, pz, fi, theta, psi);
+}
+void SetEuler(HeldMatrix *M, pas::real px, pas::real py, pas::real pz, pas::real fi,
               pas::real theta, pas::real psi) {
   SetEulerOf(M, px, py, pz, fi, theta, psi);
 }
@@ -120,21 +125,30 @@ void ToEuler(NativeMatrix *M, pas::real &px, pas::real &py, pas::real &pz, pas::
              pas::real &theta, pas::real &psi) {
   ToEulerOf(M, px, py, pz, fi, theta, psi);
 }
+void ToEuler(HeldMatrix *M, pas::real &px, pas::real &py, pas::real &pz, pas::real &fi,
+             pas::real &theta, pas::real &psi) {
+  ToEulerOf(M, px, py, pz, fi, theta, psi);
+}
 
 void Invert(Matrix *M) { InvertOf(M); }
 void Invert(NativeMatrix *M) { InvertOf(M); }
+void Invert(HeldMatrix *M) { InvertOf(M); }
 
 // (Load evaluates the product into a temporary: F may be M itself)
 void LeftMultiply(Matrix *M, Matrix *F) { Store(M, Load(F) * Load(M)); }
 void LeftMultiply(NativeMatrix *M, NativeMatrix *F) { Store(M, Load(F) * Load(M)); }
+void LeftMultiply(HeldMatrix *M, HeldMatrix *F) { Store(M, Load(F) * Load(M)); }
 
 void RightMultiply(Matrix *M, Matrix *F) { Store(M, Load(M) * Load(F)); }
 void RightMultiply(NativeMatrix *M, NativeMatrix *F) { Store(M, Load(M) * Load(F)); }
+void RightMultiply(HeldMatrix *M, HeldMatrix *F) { Store(M, Load(M) * Load(F)); }
 
 bool Equal(Matrix *A, Matrix *B) { return EqualOf(A, B); }
 bool Equal(NativeMatrix *A, NativeMatrix *B) { return EqualOf(A, B); }
+bool Equal(HeldMatrix *A, HeldMatrix *B) { return EqualOf(A, B); }
 
 void WriteLocation(pas::Text &f, Matrix *M) { WriteLocationOf(f, M); }
 void WriteLocation(pas::Text &f, NativeMatrix *M) { WriteLocationOf(f, M); }
+void WriteLocation(pas::Text &f, HeldMatrix *M) { WriteLocationOf(f, M); }
 
 } // namespace roopl::rt

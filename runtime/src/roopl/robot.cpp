@@ -166,9 +166,15 @@ void InitRobot(Matrix *A6T, pas::byte &err) { err = Code(RobotLink::Instance().I
 void InitRobot(NativeMatrix *A6T, pas::byte &err) {
   err = Code(RobotLink::Instance().Init(ToPose(A6T)));
 }
+void InitRobot(HeldMatrix *A6T, pas::byte &err) {
+  err = Code(RobotLink::Instance().Init(ToPose(A6T)));
+}
 
 void QuitRobot(Matrix * /*A6T*/, pas::byte &err) { err = Code(RobotLink::Instance().Quit()); }
 void QuitRobot(NativeMatrix * /*A6T*/, pas::byte &err) {
+  err = Code(RobotLink::Instance().Quit());
+}
+void QuitRobot(HeldMatrix * /*A6T*/, pas::byte &err) {
   err = Code(RobotLink::Instance().Quit());
 }
 
@@ -177,6 +183,10 @@ void AttractPumaTool(Matrix *target, Matrix *A6T, pas::byte motion, pas::byte se
   AttractOf(target, A6T, motion, sensor_lsb, err, reading);
 }
 void AttractPumaTool(NativeMatrix *target, NativeMatrix *A6T, pas::byte motion,
+                     pas::byte sensor_lsb, pas::byte &err, pas::integer &reading) {
+  AttractOf(target, A6T, motion, sensor_lsb, err, reading);
+}
+void AttractPumaTool(HeldMatrix *target, HeldMatrix *A6T, pas::byte motion,
                      pas::byte sensor_lsb, pas::byte &err, pas::integer &reading) {
   AttractOf(target, A6T, motion, sensor_lsb, err, reading);
 }

@@ -9,8 +9,8 @@ namespace control {
 //   with, goto.
 #line 6 "control.pas"
 struct Rec {
-  pas::Packed<pas::integer> a;
-  pas::Packed<pas::integer> b;
+  pas::integer a;
+  pas::integer b;
 };
 pas::integer i{}, n{};
 pas::Char ch{};

@@ -22,20 +22,20 @@ enum Motion : std::uint8_t { JointMove, StraightMove, Approach, Depart };
 using Slot = pas::shortint;
 using PartName = pas::String<10>;
 struct Position {
-  pas::Real48 x;
-  pas::Real48 y;
-  pas::Real48 z;
+  pas::RoundedReal x;
+  pas::RoundedReal y;
+  pas::RoundedReal z;
 };
 #line 23 "pallet.pas"
 struct Part {
   PartName name;
   Position home;
-  pas::Packed<pas::integer> weight;
+  pas::integer weight;
   bool placed;
 };
 using PartList = pas::Array<Part, 1, 12>;
 using Plan = pas::Array<Slot, 1, 12>;
-using MotionCount = pas::Array<pas::Packed<pas::integer>, 0, 3>;
+using MotionCount = pas::Array<pas::integer, 0, 3>;
 #line 34 "pallet.pas"
 PartList parts{};
 Plan order{};

@@ -11,16 +11,16 @@ namespace types {
 enum Color : std::uint8_t { Red, Green, Blue };
 using Digit = pas::shortint;
 using Letters = pas::Char;
-using Counts = pas::Array<pas::Packed<pas::integer>, 97, 122>;
-using Mixer = pas::Array<pas::Real48, 0, 2>;
+using Counts = pas::Array<pas::integer, 97, 122>;
+using Mixer = pas::Array<pas::RoundedReal, 0, 2>;
 using Grid = pas::Array<pas::Array<Digit, 1, 4>, 1, 3>;
 using Name = pas::String<12>;
 struct Point {
-  pas::Real48 x;
-  pas::Real48 y;
+  pas::RoundedReal x;
+  pas::RoundedReal y;
   Name tag;
 };
-pas::Array<pas::Packed<pas::integer>, 1, 5> Primes = {{2, 3, 5, 7, 11}};
+pas::Array<pas::integer, 1, 5> Primes = {{2, 3, 5, 7, 11}};
 Point Origin = {.x = 0.0, .y = 0.0, .tag = "origin"};
 Color Start = Green;
 #line 21 "types.pas"

@@ -237,8 +237,14 @@ std::string Emitter::valueType(const Type *t) const {
                       t->kind == TypeKind::Subrange || t->kind == TypeKind::Array ||
                       t->kind == TypeKind::String || t->kind == TypeKind::Pointer ||
                       t->kind == TypeKind::Set || t->kind == TypeKind::Object ||
-                      t->kind == TypeKind::Procedural || t->kind == TypeKind::File))
-    return qualify(t->unit, CppName(t->name));
+                      t->kind == TypeKind::Procedural || t->kind == TypeKind::File)) {
+    const std::string name = CppName(t->name);
+    // inside an object's class or methods, a member named as the type (`Color: Color`) hides
+    // it: the type is named from its namespace (objects and so their members are global)
+    if (t->declLevel == 0 && memberNames_.count(name))
+      return (t->unit.empty() ? ns_ : CppNamespace(t->unit)) + "::" + name;
+    return qualify(t->unit, name);
+  }
   return structuralType(t);
 }
 

@@ -29,6 +29,17 @@ std::string Emitter::methodHead(const Routine &r, const std::string &qualifier) 
          CppName(r.name) + "(" + paramList(r) + ")";
 }
 
+std::unordered_set<std::string> Emitter::MemberNamesOf(const Type *t) const {
+  std::unordered_set<std::string> names;
+  for (; t && t->object; t = t->object->parent) {
+    for (const Field &f : t->fields)
+      names.insert(CppName(f.name));
+    for (const Method &m : t->object->methods)
+      names.insert(CppName(m.name));
+  }
+  return names;
+}
+
 void Emitter::emitObjectType(const ast::ObjectType &node, const Type *t) {
   const ObjectInfo &o = *t->object;
   const std::string name = CppName(t->name);
@@ -36,6 +47,7 @@ void Emitter::emitObjectType(const ast::ObjectType &node, const Type *t) {
   if (o.parent)
     head += " : " + cppType(o.parent);
   w_.open(head);
+  memberNames_ = MemberNamesOf(t);
   // members in source order (TP 6 sections may add fields after methods)
   std::size_t fi = 0, mi = 0;
   std::vector<std::size_t> firstField; // index into t->fields of each field group
@@ -94,6 +106,7 @@ void Emitter::emitObjectType(const ast::ObjectType &node, const Type *t) {
     w_.line("// Dispose may delete a descendant through a pointer to this type");
     w_.line("virtual ~" + name + "() = default;");
   }
+  memberNames_.clear();
   w_.close(";");
   w_.blank();
 }
@@ -101,8 +114,10 @@ void Emitter::emitObjectType(const ast::ObjectType &node, const Type *t) {
 void Emitter::emitMethod(const ast::RoutineDecl &d, const Routine &r) {
   comments(d);
   at(d);
+  memberNames_ = MemberNamesOf(r.objectType);
   w_.open(methodHead(r, CppName(r.objectType->name) + "::"));
   emitRoutineBody(d, r);
+  memberNames_.clear();
   w_.close();
   w_.blank();
 }

@@ -190,6 +190,11 @@ private:
   std::vector<const sema::Routine *> routineStack_;
   bool needsFunctional_ = false;
   bool qualifyAll_ = false; // qualify() names even the current unit's namespace
+  // The member names (C++ spelling) of the object whose class or method is being written,
+  // ancestors' included: a global type of one of these names is written qualified.
+  std::unordered_set<std::string> memberNames_;
+  // memberNames_ for object type t (emit_object.cpp).
+  std::unordered_set<std::string> MemberNamesOf(const sema::Type *t) const;
   std::unordered_set<const sema::Routine *> emittedExternals_;
   int level_ = 0;
   // Enclosing loops and case statements: Break inside a case (a C++ switch) needs a goto.

@@ -3,8 +3,10 @@
 // into an Eigen::Matrix4d (exact: a 6-byte real is a double), computes in double and stores
 // the result back, each element rounded to the 6-byte real as a Pascal assignment would
 // round it. So what a program writes into `location^[i, j]` is exactly what these routines
-// compute with, and their results are what it reads back (README.md: the cost). A program in
-// the native layout has double matrices; the same algorithms serve it (NativeMatrix).
+// compute with, and their results are what it reads back (README.md: the cost). A program
+// that never sees a matrix's bytes holds it as doubles rounded to the 6-byte real
+// (HeldMatrix: loaded as they are, stored rounded); one in the native layout has plain double
+// matrices (NativeMatrix). The same algorithms serve all three.
 #include "roopl_rt.hpp"
 
 #include <cmath>
@@ -38,6 +40,28 @@ template <class M> void Store(M *m, const RowMajor4 &r) {
   for (int i = 0; i < 4; ++i)
     for (int j = 0; j < 4; ++j)
       (*m)[i + 1][j + 1] = r(i, j);
+}
+
+// The held matrix (a program that never sees its bytes): the sixteen doubles rounded to the
+// 6-byte real together, as sixteen Pascal assignments would round them (Veltkamp's split, 0
+// below the smallest 6-byte real, error 205 above the largest), in one pass the compiler
+// vectorizes, with one overflow test for the lot.
+void Store(HeldMatrix *m, const RowMajor4 &r) {
+  double out[16];
+  bool inRange = true;
+  for (int k = 0; k < 16; ++k) {
+    const double x = r.data()[k];
+    const double c = x * 8193.0;
+    const double q = c - (c - x);
+    const double a = std::abs(q);
+    inRange &= a <= pas::detail::kReal48Max;
+    out[k] = a < pas::detail::kReal48Min ? 0.0 : q;
+  }
+  if (!inRange) [[unlikely]]
+    pas::detail::real_overflow(pas::Loc::current());
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j)
+      (*m)[i + 1][j + 1].v = out[i * 4 + j];
 }
 
 template <class M> void SetEulerOf(M *out, double px, double py, double pz, double fi,

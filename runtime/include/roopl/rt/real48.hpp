@@ -48,13 +48,26 @@ constexpr double round40(double x) {
   return c - (c - x);
 }
 
+inline constexpr std::uint64_t kReal48MinBits = std::bit_cast<std::uint64_t>(kReal48Min);
+inline constexpr std::uint64_t kReal48MaxBits = std::bit_cast<std::uint64_t>(kReal48Max);
+
+/// round_real48 of r = round40(x) outside the 6-byte real's range: 0 (zero or underflow), or
+/// error 205 (overflow, infinities and NaNs).
+[[gnu::noinline]] constexpr double round_real48_edge(double r, Loc loc) {
+  if (!(abs_of(r) <= kReal48Max))
+    real_overflow(loc);
+  return 0.0;
+}
+
 /// x rounded to the 6-byte real: 0 below its smallest value, error 205 above its largest.
+/// The range test is one unsigned comparison on the bits of |r| (kept off the floating-point
+/// path: every store of a real goes through here).
 constexpr double round_real48(double x, Loc loc) {
   const double r = round40(x);
-  const double a = abs_of(r);
-  if (!(a <= kReal48Max)) [[unlikely]] // (infinities and NaNs too)
-    real_overflow(loc);
-  return a < kReal48Min ? 0.0 : r;
+  const std::uint64_t a = std::bit_cast<std::uint64_t>(r) & ~(std::uint64_t{1} << 63);
+  if (a - kReal48MinBits > kReal48MaxBits - kReal48MinBits) [[unlikely]]
+    return round_real48_edge(r, loc);
+  return r;
 }
 
 /// The 48 bits of a double that is a 6-byte real already (round_real48's result): exponent in

@@ -323,7 +323,7 @@ CppExpr Emitter::name(const ast::NameExpr &e) {
   case RefKind::FunctionResult:
     return {CppName(info.routine->name) + "_result"};
   case RefKind::ProcValue:
-    return {routineRef(*info.routine)};
+    return {procValue(*info.routine)};
   case RefKind::ProcVarCall:
     return {(info.symbol ? symbolName(*info.symbol) : CppName(e.name.name)) + "()"};
   case RefKind::RoutineCall:
@@ -374,6 +374,30 @@ std::string Emitter::routineRef(const Routine &r) const {
     return r.externalNs.empty() ? qualify(r.symbol ? r.symbol->unit : "", r.externalName)
                                 : r.externalNs + "::" + r.externalName;
   return r.symbol ? symbolName(*r.symbol) : CppName(r.name);
+}
+
+// A routine as a procedural value. An external routine whose C++ parameters are the natural
+// types (pas::real, pas::integer &) where a procedural type has the storage and held types
+// (docs/codegen.md, "Data layout") goes through a captureless lambda of the procedural
+// type's signature that converts each argument, as a call of the routine does.
+std::string Emitter::procValue(const Routine &r, bool address) const {
+  bool same = true;
+  for (const Param &p : r.params)
+    same = same && externalParamType(p) == paramTypeOf(p);
+  if (!r.external || same)
+    return (address ? "&" : "") + routineRef(r);
+  std::string params, args;
+  for (std::size_t i = 0; i < r.params.size(); ++i) {
+    const Param &p = r.params[i];
+    const std::string a = "a" + std::to_string(i);
+    const std::string t = paramTypeOf(p);
+    params += (i ? ", " : "") + t + (t.back() == '&' ? "" : " ") + a;
+    const bool inOut = p.type && p.mode == Param::Mode::Var && IsPackedScalar(p.type, p_.layout);
+    args += (i ? ", " : "") + (inOut ? "pas::InOut(" + a + ")" : a);
+  }
+  const std::string result = r.result ? valueType(r.result) : "void";
+  return "+[](" + params + ") -> " + result + " { " + (r.result ? "return " : "") +
+         routineRef(r) + "(" + args + "); }";
 }
 
 bool Emitter::ioChecksAt(SourceLoc loc) const {
@@ -598,7 +622,7 @@ CppExpr Emitter::constArray(const ast::SetExpr &e) {
 CppExpr Emitter::addressOf(const ast::Expr &x) {
   const ExprInfo &xi = p_.info(x);
   if (xi.ref == RefKind::ProcValue && xi.routine)
-    return {"reinterpret_cast<void *>(&" + routineRef(*xi.routine) + ")"};
+    return {"reinterpret_cast<void *>(" + procValue(*xi.routine, true) + ")"};
   if (xi.type && xi.type->kind == TypeKind::Procedural)
     return {"reinterpret_cast<void *>(" + expr(x).text + ")"};
   if ((xi.type && xi.type->kind == TypeKind::Void) ||

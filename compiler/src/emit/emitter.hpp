@@ -164,6 +164,9 @@ private:
   std::string intType(sema::IntKind k) const;
   std::string symbolName(const sema::Symbol &s) const;
   // issue 3
+  // A routine as a procedural value (`F := Name`, `@Name` with address): its name, or an
+  // adapter of the procedural signature for an external routine with natural C++ types.
+  std::string procValue(const sema::Routine &r, bool address = false) const;
   std::string routineRef(const sema::Routine &r) const;
   bool ioChecksAt(SourceLoc loc) const;
   std::string fileArg(const std::string &f) const;

@@ -10,6 +10,8 @@
 #include "roopl_rt.hpp"
 
 #include <cmath>
+#include <cstring>
+#include <type_traits>
 #include <numbers>
 
 #include <Eigen/Geometry>
@@ -42,26 +44,29 @@ template <class M> void Store(M *m, const RowMajor4 &r) {
       (*m)[i + 1][j + 1] = r(i, j);
 }
 
-// The held matrix (a program that never sees its bytes): the sixteen doubles rounded to the
-// 6-byte real together, as sixteen Pascal assignments would round them (Veltkamp's split, 0
-// below the smallest 6-byte real, error 205 above the largest), in one pass the compiler
-// vectorizes, with one overflow test for the lot.
+// The held matrix (a program that never sees its bytes): sixteen doubles in a row, loaded as
+// they are, and stored rounded to the 6-byte real together, as sixteen Pascal assignments
+// would round them (Veltkamp's split, 0 below the smallest 6-byte real, error 205 above the
+// largest), in Eigen's packets with one overflow test for the lot.
+static_assert(sizeof(HeldMatrix) == 16 * sizeof(double) &&
+              std::is_trivially_copyable_v<HeldMatrix>);
+
+RowMajor4 Load(const HeldMatrix *m) {
+  RowMajor4 r;
+  std::memcpy(r.data(), m, sizeof(HeldMatrix));
+  return r;
+}
+
 void Store(HeldMatrix *m, const RowMajor4 &r) {
-  double out[16];
-  bool inRange = true;
-  for (int k = 0; k < 16; ++k) {
-    const double x = r.data()[k];
-    const double c = x * 8193.0;
-    const double q = c - (c - x);
-    const double a = std::abs(q);
-    inRange &= a <= pas::detail::kReal48Max;
-    out[k] = a < pas::detail::kReal48Min ? 0.0 : q;
-  }
-  if (!inRange) [[unlikely]]
+  using Flat = Eigen::Array<double, 16, 1>;
+  const Flat x = Eigen::Map<const Flat>(r.data());
+  const Flat c = x * 8193.0;
+  const Flat q = c - (c - x);
+  const Flat a = q.abs();
+  if (!(a <= pas::detail::kReal48Max).all()) [[unlikely]] // (NaNs too)
     pas::detail::real_overflow(pas::Loc::current());
-  for (int i = 0; i < 4; ++i)
-    for (int j = 0; j < 4; ++j)
-      (*m)[i + 1][j + 1].v = out[i * 4 + j];
+  const Flat out = (a < pas::detail::kReal48Min).select(Flat::Zero(), q);
+  std::memcpy(static_cast<void *>(m), out.data(), sizeof(HeldMatrix));
 }
 
 template <class M> void SetEulerOf(M *out, double px, double py, double pz, double fi,
@@ -156,7 +161,20 @@ void ToEuler(HeldMatrix *M, pas::real &px, pas::real &py, pas::real &pz, pas::re
 
 void Invert(Matrix *M) { InvertOf(M); }
 void Invert(NativeMatrix *M) { InvertOf(M); }
-void Invert(HeldMatrix *M) { InvertOf(M); }
+// The held matrix's elements are 6-byte reals already: the transposed rotation moves as it
+// is, and only the new translation is rounded (three stores instead of sixteen).
+void Invert(HeldMatrix *M) {
+  const RowMajor4 m = Load(M);
+  const Eigen::Matrix3d rt = m.topLeftCorner<3, 3>().transpose();
+  const Eigen::Vector3d p = -(rt * m.topRightCorner<3, 1>());
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j)
+      (*M)[i + 1][j + 1].v = rt(i, j);
+    (*M)[i + 1][4] = p(i); // (rounded)
+  }
+  for (int j = 1; j <= 4; ++j)
+    (*M)[4][j].v = j == 4 ? 1.0 : 0.0;
+}
 
 // (Load evaluates the product into a temporary: F may be M itself)
 void LeftMultiply(Matrix *M, Matrix *F) { Store(M, Load(F) * Load(M)); }

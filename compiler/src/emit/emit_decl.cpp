@@ -248,6 +248,15 @@ std::string Emitter::valueType(const Type *t) const {
   return structuralType(t);
 }
 
+// An array bound or string length: the Pascal constant's name where the source wrote one
+// (pas::Array<TPart, 1, MaxParts>), the number otherwise (and for System's constants).
+std::string Emitter::constantOr(const Symbol *c, std::int64_t value) const {
+  if (c && c->value.kind == ConstValue::Kind::Ordinal && c->value.ord == value &&
+      !(p_.systemScope && p_.systemScope->lookupLocal(c->name) == c))
+    return symbolName(*c);
+  return std::to_string(value);
+}
+
 std::string Emitter::structuralType(const Type *t) const {
   if (!t)
     return "void";
@@ -273,7 +282,9 @@ std::string Emitter::structuralType(const Type *t) const {
     }
     return "pas::real";
   case TypeKind::String:
-    return t->maxLen == 255 ? "pas::string" : "pas::String<" + std::to_string(t->maxLen) + ">";
+    if (t->maxLen == 255 && !t->hiConst)
+      return "pas::string";
+    return "pas::String<" + constantOr(t->hiConst, t->maxLen) + ">";
   case TypeKind::Subrange: {
     const Type *b = OrdinalBase(t);
     if (b->kind == TypeKind::Integer)
@@ -281,8 +292,13 @@ std::string Emitter::structuralType(const Type *t) const {
     return valueType(b);
   }
   case TypeKind::Array:
-    return "pas::Array<" + componentType(t, t->base) + ", " + std::to_string(OrdLow(t->index)) + ", " +
-           std::to_string(OrdHigh(t->index)) + ">";
+    return "pas::Array<" + componentType(t, t->base) + ", " +
+           constantOr(t->index->kind == TypeKind::Subrange ? t->index->loConst : nullptr,
+                      OrdLow(t->index)) +
+           ", " +
+           constantOr(t->index->kind == TypeKind::Subrange ? t->index->hiConst : nullptr,
+                      OrdHigh(t->index)) +
+           ">";
   case TypeKind::Enum:
   case TypeKind::Record: {
     auto it = anonNames_.find(t);

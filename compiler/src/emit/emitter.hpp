@@ -139,6 +139,7 @@ private:
   std::string valueType(const sema::Type *t) const;
   // valueType of t written out even when t has a name (the alias's own declaration).
   std::string structuralType(const sema::Type *t) const;
+  std::string constantOr(const sema::Symbol *c, std::int64_t value) const;
   // The C++ type of a field or element of type t inside `container` (a record, array or
   // object type): TP's storage type when the program sees the container's bytes
   // (sema/observed.hpp), the held value type otherwise.

@@ -124,6 +124,14 @@ const Type *Checker::resolveTypeUncached(const ast::TypeNode &t) {
       diags_.Report(st.capacity->loc, DiagId::bad_string_length);
       return types_.error();
     }
+    if (const Symbol *c = namedConstant(*st.capacity)) {
+      // string[MaxName]: a type of its own that remembers the name (strings of one length
+      // are compatible whatever their Type)
+      Type *r = types_.make(TypeKind::String);
+      *r = *types_.stringOf(static_cast<int>(v->ord));
+      r->hiConst = c;
+      return r;
+    }
     return types_.stringOf(static_cast<int>(v->ord));
   }
   case ast::NodeKind::SubrangeType: {
@@ -152,6 +160,8 @@ const Type *Checker::resolveTypeUncached(const ast::TypeNode &t) {
     r->lo = lo->ord;
     r->hi = hi->ord;
     r->intKind = StorageFor(r->lo, r->hi);
+    r->loConst = namedConstant(*sr.low);
+    r->hiConst = namedConstant(*sr.high);
     return r;
   }
   case ast::NodeKind::EnumType: {
@@ -299,6 +309,15 @@ void Checker::checkVariantPart(const ast::VariantPart &v, Type *record, std::vec
     if (var.fields.variant)
       checkVariantPart(*var.fields.variant, record, inner);
   }
+}
+
+// The integer constant e names, when e is just a constant's name (MaxParts); null otherwise.
+const Symbol *Checker::namedConstant(const ast::Expr &e) {
+  const ExprInfo &i = infoOf(e);
+  if (e.kind != ast::NodeKind::NameExpr || !i.symbol || i.symbol->kind != Symbol::Kind::Constant ||
+      !i.symbol->type || !IsIntegerLike(i.symbol->type))
+    return nullptr;
+  return i.symbol;
 }
 
 } // namespace roopc::sema

@@ -157,6 +157,8 @@ private:
   const Type *checkOtherTypecast(const ast::Expr &callee, const Type *target,
                                  const ast::Expr &arg, ExprInfo &info);
   void checkVariantPart(const ast::VariantPart &v, Type *record, std::vector<int> path);
+  // The integer constant `e` is the bare name of (check_types.cpp), or null.
+  const Symbol *namedConstant(const ast::Expr &e);
   // The variable `a` names (a name, not a field or an element) is seen through its address.
   void markAddressed(const ast::Expr &a);
 

@@ -88,6 +88,10 @@ struct Type {
   const Type *base = nullptr;    // Subrange host, Array/Set/File/Pointer element/target
   const Type *index = nullptr;   // Array index type (an ordinal type)
   int maxLen = 255;              // String
+  // The integer constants the source named (`1..MaxParts`, `string[MaxName]`), so the C++
+  // names them too: Subrange bounds; String: hiConst is the length. Null for literals and
+  // other expressions.
+  const Symbol *loConst = nullptr, *hiConst = nullptr;
   bool openArray = false;        // Array: `array of T` (a parameter; index is 0..0, not used)
   bool arrayOfConst = false;     // Array: `array of const` (an open array of TVarRec)
   // A type the runtime declares (System's TVarRec): its C++ spelling, never emitted.

@@ -20,7 +20,7 @@ constexpr pas::integer MaxName = 10;
 #line 17 "pallet.pas"
 enum Motion : std::uint8_t { JointMove, StraightMove, Approach, Depart };
 using Slot = pas::shortint;
-using PartName = pas::String<10>;
+using PartName = pas::String<MaxName>;
 struct Position {
   pas::RoundedReal x;
   pas::RoundedReal y;
@@ -33,8 +33,8 @@ struct Part {
   pas::integer weight;
   bool placed;
 };
-using PartList = pas::Array<Part, 1, 12>;
-using Plan = pas::Array<Slot, 1, 12>;
+using PartList = pas::Array<Part, 1, PartCount>;
+using Plan = pas::Array<Slot, 1, PartCount>;
 using MotionCount = pas::Array<pas::integer, 0, 3>;
 #line 34 "pallet.pas"
 PartList parts{};

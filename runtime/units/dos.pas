@@ -1,8 +1,9 @@
 { The Dos unit's interface for roopc: what `uses Dos` declares. Its C++ is in the runtime
   library (runtime/include/roopl/units/dos.hpp, runtime/src/dos.cpp, namespace dos), so roopc
   reads this file for the declarations and includes that header instead of translating it.
-  Intr, MsDos, GetIntVec, SetIntVec, Keep and the Registers record are not provided (real-mode
-  DOS calls have no meaning here). }
+  Intr, MsDos and the interrupt vectors work on the runtime's model of a DOS PC (docs/dos.md).
+  DosError holds the DOS error code of the last routine that sets it, as DOS gave it: 2 file
+  not found, 3 path not found, 5 access denied, 6 invalid handle, 18 no more files. }
 unit Dos;
 
 interface
@@ -31,6 +32,36 @@ type
     Time: Longint;
     Size: Longint;
     Name: string[12];
+  end;
+
+  { ---- FileRec and TextRec: what FileRec(F) and TextRec(T) show of a file variable. The
+    runtime keeps the fields true (runtime/include/roopl/rt/text.hpp, pas::FileRecView and
+    pas::TextRecView, which these declarations mirror field for field). }
+  FileRec = record
+    Handle: Word;
+    Mode: Word;
+    RecSize: Word;
+    Private: array[1..26] of Byte;
+    UserData: array[1..16] of Byte;
+    Name: array[0..79] of Char;
+  end;
+
+  TextBuf = array[0..127] of Char;
+  TextRec = record
+    Handle: Word;
+    Mode: Word;
+    BufSize: Word;
+    Private: Word;
+    BufPos: Word;
+    BufEnd: Word;
+    BufPtr: ^TextBuf;
+    OpenFunc: Pointer;
+    InOutFunc: Pointer;
+    FlushFunc: Pointer;
+    CloseFunc: Pointer;
+    UserData: array[1..16] of Byte;
+    Name: array[0..79] of Char;
+    Buffer: TextBuf;
   end;
 
 var
@@ -62,6 +93,31 @@ function GetEnv(EnvVar: string): string; external 'dos::GetEnv';
 procedure SwapVectors; external 'dos::SwapVectors';
 procedure Exec(Path: PathStr; ComLine: ComStr); external 'dos::Exec';
 function DosExitCode: Word; external 'dos::DosExitCode';
+
+{ ---- a file's attributes and date (F: any file variable, assigned; the time needs it open).
+  DosError: 2 file not found, 3 path not found, 5 access denied, 6 invalid handle. }
+procedure GetFAttr(var F; var Attr: Word); external 'dos::GetFAttr';
+procedure SetFAttr(var F; Attr: Word); external 'dos::SetFAttr';
+procedure GetFTime(var F; var Time: Longint); external 'dos::GetFTime';
+procedure SetFTime(var F; Time: Longint); external 'dos::SetFTime';
+
+{ The DOS machine: registers, interrupts, vectors, Keep (runtime/src/dosmachine/dos_unit.cpp) }
+const
+  FCarry = $0001; FParity = $0004; FAuxiliary = $0010; FZero = $0040; FSign = $0080;
+  FOverflow = $0800;
+
+type
+  Registers = record
+    case Integer of
+      0: (AX, BX, CX, DX, BP, SI, DI, DS, ES, Flags: Word);
+      1: (AL, AH, BL, BH, CL, CH, DL, DH: Byte);
+  end;
+
+procedure Intr(IntNo: Byte; var Regs: Registers); external 'dos::Intr';
+procedure MsDos(var Regs: Registers); external 'dos::MsDos';
+procedure GetIntVec(IntNo: Byte; var Vector: Pointer); external 'dos::GetIntVec';
+procedure SetIntVec(IntNo: Byte; Vector: Pointer); external 'dos::SetIntVec';
+procedure Keep(ExitCode: Word); external 'dos::Keep';
 
 implementation
 

@@ -7,7 +7,9 @@
 // - Every node has a NodeKind (node_kinds.def), a SourceLoc (its first token), a module-unique
 //   id (dense, from 0; handy for side tables, which sema keeps beside the tree instead of
 //   rewriting it) and the comments that precede it in the source.
-// - Children are owned through std::unique_ptr. Required children are never null: where the
+// - Children are owned through ast::Ptr (a std::unique_ptr whose deleter runs the destructor):
+//   the nodes themselves live in their module's Arena (source/arena.hpp), made by ast::New,
+//   and the arena frees their memory at once when the module goes. Required children are never null: where the
 //   source had an error the parser puts an ErrorExpr / ErrorType / EmptyStmt there (the
 //   diagnostic has already been reported). Optional children are null when absent; the
 //   comment on each field says which.
@@ -17,6 +19,7 @@
 // - Downcast with ast::As<T>(node) (null if the kind differs) or ast::Cast<T>(node) (asserts).
 #pragma once
 
+#include "source/arena.hpp"
 #include "source/source_loc.hpp"
 
 #include <cassert>
@@ -24,6 +27,7 @@
 #include <memory>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace roopc::ast {
@@ -56,6 +60,63 @@ struct Comment {
   bool same_line = false;
 };
 
+// The comments before a node. Most nodes have none, so the list is one pointer (null when
+// empty) rather than a std::vector in every node: a third of the bytes of a small node
+// (bench/NOTES.md). It reads like a const std::vector<Comment> (and converts to one).
+class CommentList {
+public:
+  using const_iterator = std::vector<Comment>::const_iterator;
+  CommentList() = default;
+  CommentList(std::vector<Comment> comments) { *this = std::move(comments); }
+  CommentList(const CommentList &other)
+      : list_(other.list_ ? std::make_unique<std::vector<Comment>>(*other.list_) : nullptr) {}
+  CommentList(CommentList &&) noexcept = default;
+  CommentList &operator=(const CommentList &other) {
+    if (this != &other)
+      list_ = other.list_ ? std::make_unique<std::vector<Comment>>(*other.list_) : nullptr;
+    return *this;
+  }
+  CommentList &operator=(CommentList &&) noexcept = default;
+  CommentList &operator=(std::vector<Comment> comments) {
+    list_ = comments.empty() ? nullptr
+                             : std::make_unique<std::vector<Comment>>(std::move(comments));
+    return *this;
+  }
+
+  const std::vector<Comment> &vec() const { return list_ ? *list_ : Empty(); }
+  operator const std::vector<Comment> &() const { return vec(); }
+  bool empty() const { return !list_ || list_->empty(); }
+  std::size_t size() const { return list_ ? list_->size() : 0; }
+  const Comment &operator[](std::size_t i) const { return (*list_)[i]; }
+  Comment &operator[](std::size_t i) { return (*list_)[i]; }
+  const Comment &front() const { return list_->front(); }
+  const Comment &back() const { return list_->back(); }
+  const_iterator begin() const { return vec().begin(); }
+  const_iterator end() const { return vec().end(); }
+
+  void push_back(Comment c) { own().push_back(std::move(c)); }
+  template <class It> void insert(const_iterator pos, It first, It last) {
+    if (first == last)
+      return;
+    const auto at = pos - vec().begin();
+    std::vector<Comment> &v = own();
+    v.insert(v.begin() + at, first, last);
+  }
+  void clear() { list_.reset(); }
+
+private:
+  static const std::vector<Comment> &Empty() {
+    static const std::vector<Comment> kEmpty;
+    return kEmpty;
+  }
+  std::vector<Comment> &own() {
+    if (!list_)
+      list_ = std::make_unique<std::vector<Comment>>();
+    return *list_;
+  }
+  std::unique_ptr<std::vector<Comment>> list_;
+};
+
 // An identifier occurrence: spelling as written and where.
 struct Ident {
   std::string name;
@@ -71,8 +132,8 @@ struct Node {
 
   const NodeKind kind;
   SourceLoc loc;
-  std::uint32_t id = 0;                  // unique within its Module, assigned by the parser
-  std::vector<Comment> leading_comments; // comments between the previous token and this node
+  std::uint32_t id = 0;        // unique within its Module, assigned by the parser
+  CommentList leading_comments; // comments between the previous token and this node
 };
 
 struct Decl : Node {
@@ -88,7 +149,27 @@ struct Expr : Node {
   using Node::Node;
 };
 
-template <class T> using Ptr = std::unique_ptr<T>;
+// Deleting a node runs its destructor (its vectors and strings own heap memory); its own
+// memory belongs to the module's arena. In the arena's plain mode (AddressSanitizer) each node
+// is an ordinary heap object, deleted as one, so the sanitizer sees every node's lifetime.
+struct NodeDeleter {
+  void operator()(Node *node) const noexcept {
+    if constexpr (Arena::kPlain)
+      delete node;
+    else
+      node->~Node();
+  }
+};
+template <class T> using Ptr = std::unique_ptr<T, NodeDeleter>;
+
+// Makes a node in `arena` (the one place nodes are made: the parser's Make<T> calls it).
+template <class T, class... Args> Ptr<T> New(Arena &arena, Args &&...args) {
+  if constexpr (Arena::kPlain)
+    return Ptr<T>(new T(std::forward<Args>(args)...));
+  else
+    return Ptr<T>(arena.New<T>(std::forward<Args>(args)...));
+}
+
 using DeclPtr = Ptr<Decl>;
 using TypePtr = Ptr<TypeNode>;
 using StmtPtr = Ptr<Stmt>;
@@ -228,6 +309,7 @@ struct IndexExpr : Expr {
   ROOPC_AST_KIND(IndexExpr)
   ExprPtr base;
   std::vector<ExprPtr> indices;
+  ExprPtr offset; // Mem[Seg:Ofs]: indices holds Seg, this Ofs
 };
 
 // callee(args): a routine call, a method call (callee is a FieldExpr), a typecast `Byte(c)`,
@@ -424,7 +506,7 @@ struct ParamGroup {
   TypePtr type; // null for an untyped var/const parameter; OpenArrayType for `array of T`
 };
 
-// The directives after a heading. The parser reports "not supported" for interrupt, inline and
+// The directives after a heading. The parser reports "not supported" for inline and
 // assembler, but records them anyway.
 struct RoutineDirectives {
   bool forward = false;
@@ -642,7 +724,9 @@ struct VarDecl : Decl {
   ROOPC_AST_KIND(VarDecl)
   std::vector<Ident> names;
   TypePtr type;
-  ExprPtr absolute; // optional; not supported (the parser reports it)
+  // `absolute X` (the variable X) or `absolute Seg:Ofs` (absolute is Seg, absolute_offset Ofs)
+  ExprPtr absolute;
+  ExprPtr absolute_offset;
 };
 
 struct RoutineDecl;
@@ -684,7 +768,16 @@ struct Directive {
 
 struct Module : Node {
   static constexpr NodeKind kKind = NodeKind::Module;
-  explicit Module(SourceLoc loc) : Node(kKind, loc) {}
+  Module(SourceLoc loc, std::shared_ptr<Arena> nodeArena)
+      : Node(kKind, loc), arena(std::move(nodeArena)) {}
+
+  // Where this module's nodes live (declared first, so it is destroyed after every node).
+  // Several modules of one translation may share one arena.
+  std::shared_ptr<Arena> arena;
+  // Where sema puts its side tables for this module: parse::ParseFile hands over the arena
+  // its tokens were in, reset (its pages are faulted in already). Null: `arena`.
+  std::shared_ptr<Arena> table_arena;
+  const std::shared_ptr<Arena> &TableArena() const { return table_arena ? table_arena : arena; }
 
   ModuleKind module_kind = ModuleKind::Program;
   FileId file = SourceLoc::kNoFile;

@@ -1,6 +1,10 @@
 # driver: the roopc executable (command line, translation, roopc build / roopc run).
-add_executable(roopc main.cpp translate.cpp build.cpp hugepages.cpp layout.cpp)
-target_include_directories(roopc PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+add_executable(roopc main.cpp translate.cpp build.cpp layout.cpp)
+target_include_directories(roopc PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..
+                                         ${CMAKE_CURRENT_BINARY_DIR}/generated)
+# `roopc --version` prints the toolchain's version (project(roopl VERSION ...) at the top).
+configure_file(roopc_version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/roopc_version.hpp
+               @ONLY)
 target_link_libraries(roopc PRIVATE roopc_parse roopc_sema roopc_emit CLI11::CLI11)
 # The built-in units (crt, dos, printer, roopl: Pascal sources) of the source tree; an installed
 # roopc reads <prefix>/share/roopl/units.
@@ -13,6 +17,10 @@ if(TARGET roopl_rt)
     ROOPC_BUILD_RUNTIME_INCLUDE="${PROJECT_SOURCE_DIR}/runtime/include"
     ROOPC_BUILD_RUNTIME_LIBRARY="$<TARGET_FILE:roopl_rt>")
   add_dependencies(roopc roopl_rt)
+  # the runtime names the line of a fault through libbacktrace: programs link it
+  if(ROOPL_HAVE_BACKTRACE)
+    target_compile_definitions(roopc PRIVATE ROOPC_RUNTIME_BACKTRACE)
+  endif()
 endif()
 # roopc of a sanitizer build (preset asan) links with an instrumented runtime, so it compiles
 # the programs it builds with the same sanitizers.

@@ -50,12 +50,23 @@ std::string Compiler() {
 std::vector<std::string> CompileCommand(const BuildOptions &o, const RuntimePaths &rt,
                                         const std::string &cpp, const std::string &units,
                                         const std::string &exe) {
-  std::vector<std::string> cmd = {Compiler(), "-std=c++20", "-fwrapv", "-fno-strict-aliasing"};
+  // -fno-optimize-sibling-calls: TP makes every call, so unbounded recursion ends in error 202
+  // (pas::StackCheck) instead of becoming a loop that never ends
+  std::vector<std::string> cmd = {Compiler(), "-std=c++20", "-fwrapv", "-fno-strict-aliasing",
+                                  "-fno-optimize-sibling-calls"};
   if (o.debug) {
     cmd.push_back("-g");
     cmd.push_back("-O0");
   } else {
     cmd.push_back("-O2");
+    // line tables only: a fault's run-time error (202, 216) names its Pascal line (the
+    // runtime reads them with libbacktrace); they cost no run time. The compiler's folder is
+    // recorded as ".", so the message names the file as #line does
+    cmd.push_back("-g1");
+    std::error_code ec;
+    const fs::path cwd = fs::current_path(ec);
+    if (!ec)
+      cmd.push_back("-fdebug-prefix-map=" + cwd.string() + "=.");
     // {$R-} indexing is asserted in debug builds only (docs/codegen.md), as with CMake's
     // release configurations: the asserts cost a third of the n-body benchmark's time
     cmd.push_back("-DNDEBUG");
@@ -82,6 +93,9 @@ std::vector<std::string> CompileCommand(const BuildOptions &o, const RuntimePath
   } else {
     cmd.push_back(rt.library);
   }
+#ifdef ROOPC_RUNTIME_BACKTRACE
+  cmd.push_back("-lbacktrace");
+#endif
   cmd.push_back("-lm");
   cmd.push_back("-o");
   cmd.push_back(exe);

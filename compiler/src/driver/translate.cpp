@@ -65,11 +65,32 @@ struct LoadedUnit {
   sema::CheckedProgram checked;
 };
 
-// The file name #line gives a unit: a built-in unit is named by its bare file name
-// (`roopl.pas`), so the generated C++ and run-time error messages do not depend on where the
-// toolchain sits; a user unit by its path as DisplayPath gives it.
-std::string UnitDisplayPath(const LoadedUnit &u) {
-  return u.builtin ? fs::path(u.path).filename().generic_string() : DisplayPath(u.path);
+// The names generated code gives the files read (#line, the header comment), so the C++ of
+// the same sources is byte-identical wherever the tree sits (ccache, distcc): a file of the
+// built-in unit folder by its path inside that folder (`roopl.pas`, `roopl_interface.inc`),
+// so the C++ does not depend on where the toolchain is installed; any other file by its path
+// relative to the working folder (DisplayPath), never absolute.
+void AssignDisplayNames(SourceManager &sources, const fs::path &builtinDir) {
+  std::error_code ec;
+  const fs::path builtin =
+      builtinDir.empty() ? fs::path() : fs::weakly_canonical(fs::absolute(builtinDir, ec), ec);
+  for (FileId f = 0; f < sources.FileCount(); ++f) {
+    const std::string &name = sources.Name(f);
+    if (!builtin.empty()) {
+      const fs::path file = fs::weakly_canonical(fs::absolute(name, ec), ec);
+      const fs::path inside = file.lexically_relative(builtin);
+      if (!inside.empty() && *inside.begin() != "..") {
+        sources.SetDisplayName(f, inside.generic_string());
+        continue;
+      }
+    }
+    sources.SetDisplayName(f, DisplayPath(name));
+  }
+}
+
+// The file name #line gives a unit (AssignDisplayNames).
+std::string UnitDisplayPath(const SourceManager &sources, const LoadedUnit &u) {
+  return sources.DisplayName(u.module->file);
 }
 
 // `system` is always there: using it is a mistake sema reports.
@@ -79,7 +100,7 @@ bool IsSystemUnit(const std::string &lower) { return lower == "system"; }
 // built-in unit directory) only tells sema what they declare; the translation includes this
 // header instead of translating them (docs/codegen.md, "Units").
 std::string RuntimeHeaderOf(const std::string &lower) {
-  if (lower == "crt" || lower == "dos")
+  if (lower == "crt" || lower == "dos" || lower == "strings" || lower == "windos")
     return "roopl/units/" + lower + ".hpp";
   return {};
 }
@@ -95,14 +116,23 @@ std::string FindUnitFile(const std::string &name, const std::string &inFile,
                          const std::vector<fs::path> &dirs) {
   std::error_code ec;
   const std::string wanted = LowerCase(name) + ".pas";
+  // DOS file names have 8 characters: TP looked for unit U_Code_Clavier in U_CODE_C.PAS
+  const std::string dos = LowerCase(name.substr(0, 8)) + ".pas";
   for (const fs::path &dir : dirs) {
     if (!inFile.empty() && fs::exists(dir / inFile, ec))
       return (dir / inFile).string();
     if (fs::exists(dir / (name + ".pas"), ec))
       return (dir / (name + ".pas")).string();
-    for (const auto &entry : fs::directory_iterator(dir.empty() ? fs::path(".") : dir, ec))
-      if (LowerCase(entry.path().filename().string()) == wanted)
+    std::string truncated;
+    for (const auto &entry : fs::directory_iterator(dir.empty() ? fs::path(".") : dir, ec)) {
+      const std::string file = LowerCase(entry.path().filename().string());
+      if (file == wanted)
         return (dir / entry.path().filename()).string();
+      if (file == dos && truncated.empty())
+        truncated = (dir / entry.path().filename()).string();
+    }
+    if (!truncated.empty())
+      return truncated;
   }
   return {};
 }
@@ -178,6 +208,11 @@ private:
       path = FindUnitFile(u.name.name, {}, {builtinDir_});
       builtin = !path.empty();
     }
+    // a built-in unit using another (Printer uses Dos) finds it beside itself: still built in
+    std::error_code ec;
+    if (!builtin && !path.empty() && !builtinDir_.empty() &&
+        fs::equivalent(fs::path(path).parent_path(), builtinDir_, ec))
+      builtin = true;
     if (path.empty())
       return; // sema reports the unit as not found
     auto file = sources_.AddFile(path);
@@ -187,6 +222,17 @@ private:
     unit->path = path;
     unit->builtin = builtin;
     unit->module = parse::ParseFile(sources_, *file, diags_, popts_);
+    if (unit->module && unit->module->module_kind != ast::ModuleKind::Unit && !builtin &&
+        !builtinDir_.empty()) {
+      // a program of the unit's name beside the user's (a test folder's objects.pas): TP
+      // looks for the unit (its .TPU), so the built-in unit of that name still serves
+      if (std::string b = FindUnitFile(u.name.name, {}, {builtinDir_}); !b.empty())
+        if (auto bf = sources_.AddFile(b)) {
+          unit->path = path = b;
+          unit->builtin = builtin = true;
+          unit->module = parse::ParseFile(sources_, *bf, diags_, popts_);
+        }
+    }
     if (!unit->module || unit->module->module_kind != ast::ModuleKind::Unit)
       return;
     unit->name = unit->module->name.name;
@@ -208,6 +254,7 @@ private:
     unit->checked = sema::Check(*unit->module, sources_, diags_, copts);
     if (builtin)
       unit->checked.runtimeHeader = RuntimeHeaderOf(LowerCase(unit->name));
+    unit->checked.builtinUnit = builtin;
     for (const auto &iface : interfaces_)
       if (iface->name == lower)
         iface->pending = false; // the whole unit takes over
@@ -246,6 +293,7 @@ TranslateResult Translate(const TranslateOptions &options, std::ostream &err) {
   diag::DiagnosticEngine diags;
   parse::ParseOptions popts;
   popts.preprocess.include_dirs = options.includeDirs;
+  popts.preprocess.defines = options.defines; // every unit is parsed with these options too
   std::unique_ptr<ast::Module> module = parse::ParseFile(sources, *file, diags, popts);
   // Sema runs on a tree with syntax errors too (ErrorExpr/ErrorType stand in), so one run
   // reports the semantic errors beside the syntax ones.
@@ -255,7 +303,8 @@ TranslateResult Translate(const TranslateOptions &options, std::ostream &err) {
   result.nativeLayout = options.nativeLayout || (module && WantsNativeLayout(*module));
   const sema::DataLayout layout =
       result.nativeLayout ? sema::DataLayout::Native : sema::DataLayout::Turbo;
-  UnitLoader loader(sources, diags, popts, includeDirs, FindRuntime().unitsDir, layout);
+  const fs::path builtinDir = FindRuntime().unitsDir;
+  UnitLoader loader(sources, diags, popts, includeDirs, builtinDir, layout);
   sema::CheckedProgram checked;
   if (module) {
     loader.loadUsedBy(*module, fs::path(options.input).parent_path());
@@ -279,6 +328,7 @@ TranslateResult Translate(const TranslateOptions &options, std::ostream &err) {
   const fs::path cppPath = outDir / (stem + ".cpp");
   const fs::path unitsPath = outDir / (stem + ".units.cpp");
 
+  AssignDisplayNames(sources, builtinDir);
   // which record, array and object types keep TP's bytes, decided for the modules together
   std::vector<sema::ObservedTypes::Module> modules;
   for (const auto &u : loader.units)
@@ -289,7 +339,7 @@ TranslateResult Translate(const TranslateOptions &options, std::ostream &err) {
 
   emit::EmitOptions eopts;
   eopts.lineDirectives = options.lineDirectives;
-  eopts.sourceName = DisplayPath(options.input);
+  eopts.sourceName = sources.DisplayName(*file);
   eopts.observed = &observed;
   if (module->module_kind == ast::ModuleKind::Unit) {
     // a unit on its own: FILE.hpp (interface) and FILE.cpp, and the units it uses
@@ -298,7 +348,7 @@ TranslateResult Translate(const TranslateOptions &options, std::ostream &err) {
         continue;
       emit::EmitOptions uopts;
       uopts.lineDirectives = options.lineDirectives;
-      uopts.sourceName = UnitDisplayPath(*u);
+      uopts.sourceName = UnitDisplayPath(sources, *u);
       uopts.observed = &observed;
       const emit::EmittedUnit ue = emit::EmitUnit(u->checked, sources, uopts);
       const std::string base = LowerCase(u->name);
@@ -325,15 +375,15 @@ TranslateResult Translate(const TranslateOptions &options, std::ostream &err) {
     else
       eopts.runtimeHeaders.push_back(u->checked.runtimeHeader);
   }
-  const std::string programText = emit::EmitProgram(checked, sources, eopts);
-  result.cppText = programText;
+  std::string programText = emit::EmitProgram(checked, sources, eopts);
+  std::string unitTexts; // the units' C++, for the run cache's key
   std::string units = "// " + stem + ": the user units this program uses, compiled with it.\n";
   for (const auto &u : loader.units) {
     if (!u->checked.runtimeHeader.empty())
       continue;
     emit::EmitOptions uopts;
     uopts.lineDirectives = options.lineDirectives;
-    uopts.sourceName = UnitDisplayPath(*u);
+    uopts.sourceName = UnitDisplayPath(sources, *u);
     uopts.observed = &observed;
     const emit::EmittedUnit e = emit::EmitUnit(u->checked, sources, uopts);
     const std::string base = LowerCase(u->name);
@@ -343,13 +393,18 @@ TranslateResult Translate(const TranslateOptions &options, std::ostream &err) {
       return result;
     }
     units += "#include \"" + base + ".cpp\"\n";
-    result.cppText += e.hpp + e.cpp; // the run cache's key covers the units too
+    unitTexts += e.hpp;
+    unitTexts += e.cpp;
   }
   if (!WriteFile(cppPath, programText, err) ||
       !WriteFile(unitsPath, units, err)) {
     result.status = 2;
     return result;
   }
+  // The run cache's key covers the program and its units (moved, not copied: megabytes for a
+  // large program).
+  result.cppText = std::move(programText);
+  result.cppText += unitTexts;
   result.cppPath = cppPath.string();
   result.unitsPath = unitsPath.string();
 

@@ -2,9 +2,12 @@
 # docs/codegen.md.
 add_library(roopc_emit STATIC
   cpp_writer.cpp
+  emit_code_address.cpp
   emit_decl.cpp
+  emit_dosmachine.cpp
   emit_expr.cpp
   emit_object.cpp
+  emit_pchar.cpp
   emit_stmt.cpp
   emit_layout.cpp
 )

@@ -106,7 +106,11 @@ EmittedUnit Emitter::runUnit() {
 Emitter::Emitter(const CheckedProgram &program, const SourceManager &sources,
                  const EmitOptions &options)
     : p_(program), sources_(sources), options_(options),
-      w_(options.sourceName, options.lineDirectives) {}
+      w_(options.sourceName, options.lineDirectives) {
+  // Room for the C++ up front (about 2.6 bytes a byte of Pascal; untouched room costs nothing):
+  // growing the text by doubling copied it and faulted in twice its size.
+  w_.reserve(4 * sources.Text(program.module->file).size());
+}
 
 int Emitter::lineOf(SourceLoc loc) const {
   if (!loc.IsValid())
@@ -123,9 +127,9 @@ void Emitter::at(SourceLoc loc) {
   lastLine_ = lineOf(loc);
   lastFile_ = loc.file;
   if (loc.file == m.file)
-    w_.setSourceLine(lineOf(loc));
+    w_.setSourceLine(lastLine_);
   else
-    w_.setSourceLine(lineOf(loc), sources_.Name(loc.file));
+    w_.setSourceLine(lastLine_, sources_.DisplayName(loc.file));
 }
 
 void Emitter::comments(const std::vector<ast::Comment> &cs) {
@@ -140,7 +144,7 @@ void Emitter::comments(const std::vector<ast::Comment> &cs) {
       if (c.loc.file == p_.module->file)
         w_.setSourceLine(lineOf(c.loc));
       else
-        w_.setSourceLine(lineOf(c.loc), sources_.Name(c.loc.file));
+        w_.setSourceLine(lineOf(c.loc), sources_.DisplayName(c.loc.file));
     }
     w_.comment(c.text);
   }
@@ -329,6 +333,7 @@ std::string Emitter::structuralType(const Type *t) const {
 
 void Emitter::emitTypeDefinition(const Type *t, const std::string &name) {
   if (t->kind == TypeKind::Enum) {
+    // TP stores an enumeration of more than 256 values in a word
     std::string s = "enum " + name + (EnumBytes(t) > 1 ? " : std::uint16_t { " : " : std::uint8_t { ");
     for (std::size_t i = 0; i < t->enumerators.size(); ++i)
       s += (i ? ", " : "") + CppName(t->enumerators[i]);
@@ -336,6 +341,16 @@ void Emitter::emitTypeDefinition(const Type *t, const std::string &name) {
     return;
   }
   if (t->kind == TypeKind::Record) {
+    // a field whose type is spelled like a field (`Kind: Kind`) gets its type through an alias
+    // declared before the struct (a local record cannot name its types qualified)
+    for (const Field &f : t->fields) {
+      const std::string plain = componentType(t, f.type);
+      if (memberTypeClashes(t, plain)) {
+        const std::string alias = name + "_" + CppName(f.name) + "_t";
+        w_.line("using " + alias + " = " + plain + ";");
+        fieldAliases_[&f] = alias;
+      }
+    }
     w_.open("struct " + name);
     emitRecordFields(t, {});
     w_.close(";");
@@ -353,6 +368,11 @@ void Emitter::declareAnonymous(const Type *t, const std::string &hint) {
     return;
   case TypeKind::Subrange:
     declareAnonymous(t->base, hint);
+    return;
+  case TypeKind::Set:
+  case TypeKind::File:
+    // `set of (A, B)`, `file of (X, Y)`: the enumeration's constants must exist in C++
+    declareAnonymous(t->base, hint + "_element");
     return;
   case TypeKind::Record:
     for (const Field &f : t->fields)
@@ -504,12 +524,9 @@ std::string Emitter::initializer(const ast::Expr &init, const Type *type) {
     return s + "}";
   }
   const ExprInfo &i = p_.info(init);
-  if (i.conversion == Conversion::StringToCharArray)
-    return "pas::FromChars<" + cppType(type) + ">(" +
-           CppStringLiteral(i.value->kind == ConstValue::Kind::String
-                                ? i.value->str
-                                : std::string(1, static_cast<char>(i.value->ord))) +
-           ")";
+  if (i.conversion == Conversion::StringToCharArray || i.conversion == Conversion::StringToPChar ||
+      i.conversion == Conversion::CharArrayToPChar)
+    return converted(init, type, expr(init).text); // emit_pchar.cpp
   if (i.value && i.value->kind != ConstValue::Kind::Set && i.value->kind != ConstValue::Kind::Nil)
     return constant(*i.value, type && type->kind == TypeKind::Real && i.value->kind ==
                                                  ConstValue::Kind::Ordinal
@@ -682,6 +699,8 @@ void Emitter::emitVar(const ast::VarDecl &d, DeclMode mode) {
   const auto &syms = it->second;
   if (mode != DeclMode::InterfaceDefinitions)
     declareAnonymous(syms[0]->type, syms[0]->name);
+  if (emitAbsoluteVar(syms, mode)) // emit_dosmachine.cpp
+    return;
   const std::string type = varType(*syms[0]);
   if (mode == DeclMode::Interface) {
     for (const Symbol *sym : syms)
@@ -741,6 +760,28 @@ std::string Emitter::procType(const Type *t, const std::string &declarator) cons
   return result + " (" + declarator + ")(" + params + ")";
 }
 
+// Whether the C++ type `text` of a member of `owner` names a type spelled like one of the
+// owner's fields: `Handler: Handler;` is fine in Pascal, whose field names live apart, but in
+// C++ the field would change what `Handler` means inside the struct.
+bool Emitter::memberTypeClashes(const Type *owner, const std::string &text) const {
+  auto ident = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+  for (std::size_t b = 0; b < text.size();) {
+    if (!ident(text[b])) {
+      ++b;
+      continue;
+    }
+    std::size_t e = b;
+    while (e < text.size() && ident(text[e]))
+      ++e;
+    const bool qualified = b >= 2 && text[b - 1] == ':' && text[b - 2] == ':';
+    for (const Field &f : owner->fields)
+      if (!qualified && CppName(f.name) == text.substr(b, e - b))
+        return true;
+    b = e;
+  }
+  return false;
+}
+
 // The fields of a record whose variant path starts with `prefix`: those of exactly that path,
 // then an anonymous union of one anonymous struct per variant (TP's overlay).
 void Emitter::emitRecordFields(const Type *t, const std::vector<int> &prefix) {
@@ -752,17 +793,11 @@ void Emitter::emitRecordFields(const Type *t, const std::vector<int> &prefix) {
     if (!starts(f, prefix))
       continue;
     if (f.variant.size() == prefix.size()) {
-      // a field named as its type (`Color: Color`): the type qualified, or C++ would see the
-      // name change meaning inside the struct
-      const std::string name = CppName(f.name);
-      std::string type = componentType(t, f.type);
-      if (type == name || type == "pas::Packed<" + name + ">") {
-        qualifyAll_ = true;
-        type = componentType(t, f.type);
-        qualifyAll_ = false;
-      }
-      w_.line(type + " " + name + ";");
-    } else
+      auto alias = fieldAliases_.find(&f);
+      w_.line((alias != fieldAliases_.end() ? alias->second : componentType(t, f.type)) + " " +
+              CppName(f.name) + ";");
+    }
+    else
       maxVariant = std::max(maxVariant, f.variant[prefix.size()]);
   }
   if (maxVariant < 0)
@@ -824,6 +859,8 @@ std::string Emitter::fieldPath(const Type *t, std::size_t index) const {
 }
 
 std::string Emitter::paramList(const Routine &r) {
+  if (r.interrupt)
+    return interruptParams(); // its parameters are the registers (emit_dosmachine.cpp)
   std::string s;
   for (std::size_t i = 0; i < r.params.size(); ++i) {
     const Param &p = r.params[i];
@@ -839,6 +876,8 @@ std::string Emitter::paramList(const Routine &r) {
 }
 
 std::string Emitter::functionType(const Routine &r) {
+  if (r.interrupt)
+    return "void(pas::InterruptFrame &)";
   std::string s = (r.result ? valueType(r.result) : std::string("void")) + "(";
   for (std::size_t i = 0; i < r.params.size(); ++i) {
     const Param &p = r.params[i];
@@ -909,17 +948,20 @@ void Emitter::emitNestedRoutine(const ast::RoutineDecl &d) {
                              (r.result ? valueType(r.result) : std::string("void"));
   if (!d.body) {
     w_.line("std::function<" + functionType(r) + "> " + name + ";");
+    emitLocalCode(r);
     return;
   }
   if (r.calledBeforeDefined) {
     if (!r.forward)
       w_.line("std::function<" + functionType(r) + "> " + name + ";");
+    emitLocalCode(r);
     w_.open(name + " = " + lambda);
   } else {
     w_.open("auto " + name + " = " + lambda);
   }
   emitRoutineBody(d, r);
   w_.close(";");
+  emitLocalCode(r);
 }
 
 void Emitter::emitRoutineBody(const ast::RoutineDecl &d, const Routine &r) {
@@ -927,6 +969,7 @@ void Emitter::emitRoutineBody(const ast::RoutineDecl &d, const Routine &r) {
   outerLoops.swap(breakables_);
   routineStack_.push_back(&r);
   ++level_;
+  interruptPrologue(r); // an interrupt procedure's registers (emit_dosmachine.cpp)
   if (r.method && r.method->kind == Method::Kind::Constructor)
     w_.line("bool " + CppName(r.name) + "_result = true; // false after Fail");
   else if (r.result)
@@ -936,6 +979,8 @@ void Emitter::emitRoutineBody(const ast::RoutineDecl &d, const Routine &r) {
     if (shadowedParam(r, i))
       w_.line(cppType(r.params[i].type) + " " + CppName(r.params[i].name) + " = " +
               CppName(r.params[i].name) + "_value;");
+  if (ZeroingInit(r))
+    w_.line("ZeroFields_(); // TP's TObject.Init zero-fills the object's fields");
   emitDecls(d.body->decls, true);
   if (d.body->body) {
     comments(*d.body->body);

@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "emit/emitter.hpp"
+#include "sema/pchar.hpp"
 
 namespace roopc::emit {
 
@@ -102,8 +103,8 @@ std::string Emitter::sub(const ast::Expr &e, int prec, bool loose) {
 CppExpr Emitter::expr(const ast::Expr &e) { return exprImpl(e, false); }
 CppExpr Emitter::exprLoose(const ast::Expr &e) { return exprImpl(e, true); }
 
-bool Emitter::switchAt(SourceLoc loc, const char *letter) const {
-  bool on = false;
+bool Emitter::switchAt(SourceLoc loc, const char *letter, bool byDefault) const {
+  bool on = byDefault;
   for (const ast::Directive &d : p_.module->directives) {
     if (d.loc.file != loc.file || d.loc.offset > loc.offset)
       continue;
@@ -221,7 +222,7 @@ CppExpr Emitter::exprCore(const ast::Expr &e, bool loose) {
       // Unit.Name
       if (info.ref == RefKind::RoutineCall || info.ref == RefKind::BuiltinCall)
         return call(e, nullptr, info);
-      return {symbolName(*info.symbol)};
+      return {variableRef(*info.symbol)};
     }
     const Type *bt = p_.info(*f.base).type;
     std::string field = CppName(f.field.name);
@@ -231,13 +232,18 @@ CppExpr Emitter::exprCore(const ast::Expr &e, bool loose) {
       field = CppName(info.symbol->name); // an object's field, perhaps inherited
     if (p_.info(*f.base).ref == RefKind::SelfRef)
       return {"this->" + field};
-    // p^.field reads best as p->field
+    // p^.field reads best as p->field; nil is run-time error 216 (rt/guard.hpp)
     if (const auto *d = ast::As<ast::DerefExpr>(f.base.get()))
-      return {sub(*d->operand, kPostfix) + "->" + field};
+      return {"pas::Deref(" + expr(*d->operand).text + ")->" + field};
     return {sub(*f.base, kPostfix) + "." + field};
   }
-  case ast::NodeKind::DerefExpr:
-    return {"*" + sub(*ast::Cast<ast::DerefExpr>(e).operand, kUnary), kUnary};
+  case ast::NodeKind::DerefExpr: {
+    const auto &d = ast::Cast<ast::DerefExpr>(e);
+    const Type *pt = p_.info(*d.operand).type;
+    if (pt && pt->kind == TypeKind::Pointer && !pt->base) // P^ of an untyped pointer
+      return {"pas::UntypedAt(" + expr(*d.operand).text + ")", kPostfix};
+    return {"*pas::Deref(" + expr(*d.operand).text + ")", kUnary};
+  }
   case ast::NodeKind::NilLiteral:
     return {"nullptr"};
   case ast::NodeKind::SetExpr: {
@@ -257,8 +263,12 @@ CppExpr Emitter::exprCore(const ast::Expr &e, bool loose) {
   }
   case ast::NodeKind::IndexExpr: {
     const auto &ix = ast::Cast<ast::IndexExpr>(e);
+    if (info.builtin) // Mem[seg:ofs], Port[p]
+      return machineIndex(ix, *info.builtin);
     std::string s = sub(*ix.base, kPostfix);
-    const bool checked = rangeChecksAt(e.loc);
+    // P[i] of a PChar is plain pointer indexing: TP checks no range there
+    const Type *bt = p_.info(*ix.base).type;
+    const bool checked = rangeChecksAt(e.loc) && !(bt && bt->kind == TypeKind::Pointer);
     for (const ast::ExprPtr &i : ix.indices)
       s += checked ? ".at(" + expr(*i).text + ")" : "[" + expr(*i).text + "]";
     return {s};
@@ -333,7 +343,7 @@ CppExpr Emitter::name(const ast::NameExpr &e) {
     break;
   }
   if (info.symbol)
-    return {symbolName(*info.symbol)};
+    return {variableRef(*info.symbol)};
   return {CppName(e.name.name)};
 }
 
@@ -344,7 +354,7 @@ std::string Emitter::typedPointer(const Type *to, const ast::Expr &e, const std:
   if (!to || to->kind != TypeKind::Pointer || !to->base || !from ||
       from->kind != TypeKind::Pointer || from->base)
     return text;
-  if (const ast::Expr *x = AddressOperand(e, p_)) {
+  if (const ast::Expr *x = AddressOperand(e, p_); x && !AddressOperand(*x, p_)) { // not @@P
     const Type *xt = p_.info(*x).type;
     if (xt && xt->kind != TypeKind::Procedural && xt->kind != TypeKind::Void &&
         p_.info(*x).ref != RefKind::ProcValue) {
@@ -359,7 +369,26 @@ std::string Emitter::typedPointer(const Type *to, const ast::Expr &e, const std:
   return "static_cast<" + cppType(to) + ">(" + text + ")";
 }
 
+// An expression where a variable is wanted (the target of :=, a var argument): a pointer
+// variable's typecast Pointer(P) is P's own storage seen as the other pointer type.
+std::string Emitter::lvalue(const ast::Expr &e) {
+  const ExprInfo &i = p_.info(e);
+  if (const auto *c = ast::As<ast::CallExpr>(&e);
+      c && c->args.size() == 1 && i.ref == RefKind::Typecast && i.assignable)
+    return "pas::Reinterpret<" + cppType(i.type) + ">(" + lvalue(*c->args[0]) + ")";
+  return expr(e).text;
+}
+
 std::string Emitter::argument(const ast::Expr &e, const Param *p) {
+  if (p && p->mode == Param::Mode::Var && p_.info(e).conversion == Conversion::VarStringProxy)
+    return "pas::VarString<" + std::to_string(p->type->maxLen) + ">(" + expr(e).text + ")";
+  if (p && p->mode == Param::Mode::Var)
+    return lvalue(e);
+  const Conversion conv = p_.info(e).conversion;
+  if (p && p->mode != Param::Mode::Var &&
+      (conv == Conversion::StringToPChar || conv == Conversion::CharArrayToPChar ||
+       conv == Conversion::StringToCharArray))
+    return converted(e, p->type, expr(e).text); // 'text' or Buf as a PChar (emit_pchar.cpp)
   if (p && p->mode != Param::Mode::Var && p->type && p->type->kind == TypeKind::Pointer)
     return typedPointer(p->type, e, expr(e).text);
   if (p && p->mode != Param::Mode::Var && IsIntegerLike(p->type) &&
@@ -424,6 +453,8 @@ CppExpr Emitter::call(const ast::Expr &callee, const std::vector<ast::ExprPtr> *
     return newObject(callee, *args, info);
   if (info.ref == RefKind::TypeOfCall && args && !args->empty())
     return typeOf(*args);
+  if (info.ref == RefKind::VmtOffset && args && !args->empty())
+    return vmtOffset(*args);
   if (info.ref == RefKind::BuiltinCall && info.builtin) {
     callLoc_ = callee.loc;
     return builtinCall(*info.builtin, args);
@@ -482,8 +513,14 @@ CppExpr Emitter::call(const ast::Expr &callee, const std::vector<ast::ExprPtr> *
 }
 
 CppExpr Emitter::builtinCall(const BuiltinInfo &b, const std::vector<ast::ExprPtr> *args) {
+  if (b.shape == BuiltinShape::MachineShape)
+    return machineBuiltin(b, args); // emit_dosmachine.cpp
   const std::size_t n = args ? args->size() : 0;
-  auto arg = [&](std::size_t i) { return expr(*(*args)[i]).text; };
+  // {$X+}: a PChar or zero-based char array standing for a string (Val, Assign, Rename)
+  auto arg = [&](std::size_t i) {
+    const ast::Expr &a = *(*args)[i];
+    return converted(a, nullptr, expr(a).text);
+  };
   switch (b.shape) {
   case BuiltinShape::WriteArgs:
   case BuiltinShape::ReadArgs: {
@@ -502,6 +539,8 @@ CppExpr Emitter::builtinCall(const BuiltinInfo &b, const std::vector<ast::ExprPt
     // them from `real` by the C++ type, so they are passed as pas::extended
     auto value = [&](const ast::Expr &v) {
       const Type *vt = p_.info(v).type;
+      if (p_.info(v).conversion == Conversion::PCharToString)
+        return converted(v, nullptr, expr(v).text); // up to the #0 (emit_pchar.cpp)
       if (b.shape == BuiltinShape::WriteArgs && IsCharArray(vt))
         return "pas::string(" + expr(v).text + ")";
       if (b.shape == BuiltinShape::WriteArgs && vt && IsReal(vt) &&
@@ -583,6 +622,9 @@ CppExpr Emitter::builtinCall(const BuiltinInfo &b, const std::vector<ast::ExprPt
       s += ", " + arg(i);
     return {s + ")"};
   }
+  case BuiltinShape::StringArgProc: // ChDir, MkDir, RmDir: under {$I-} the error waits for IOResult
+    return {std::string(b.cppName) + "(" + arg(0) +
+            (ioChecksAt(callLoc_) ? std::string() : std::string(", pas::NoDirCheck()")) + ")"};
   case BuiltinShape::AssignProc:
     if (b.id == Builtin::Rename)
       return {"pas::Rename(" + fileArg(arg(0)) + ", " + arg(1) + ")"};
@@ -611,6 +653,7 @@ CppExpr Emitter::constArray(const ast::SetExpr &e) {
                       : IsCharLike(t)                                          ? "pas::VChr("
                       : IsReal(t)                                              ? "pas::VReal("
                       : t && t->kind == TypeKind::String                       ? "pas::VStr("
+                      : IsCharPointer(t)                                       ? "pas::VPChr("
                       : t && (t->kind == TypeKind::Pointer || t->kind == TypeKind::Nil) ? "pas::VPtr("
                                                                                : "pas::VInt(";
     s += (i ? ", " : "") + std::string(tag) + expr(x).text + ")";
@@ -621,6 +664,13 @@ CppExpr Emitter::constArray(const ast::SetExpr &e) {
 // @x and Addr(x): &x; a routine's or procedural variable's address as a pointer.
 CppExpr Emitter::addressOf(const ast::Expr &x) {
   const ExprInfo &xi = p_.info(x);
+  // @@P: the procedural variable's own address
+  if (const auto *u = ast::As<ast::UnaryExpr>(&x); u && u->op == ast::UnaryOp::AddressOf)
+    return {"static_cast<void *>(&" + sub(*u->operand, kUnary) + ")"};
+  if (xi.ref == RefKind::ProcValue && xi.routine && xi.routine->level > 1)
+    return {localCodeName(*xi.routine) + ".address()"}; // a far local routine
+  if (xi.ref == RefKind::MethodCode)
+    return methodCode(x);
   if (xi.ref == RefKind::ProcValue && xi.routine)
     return {"reinterpret_cast<void *>(" + procValue(*xi.routine, true) + ")"};
   if (xi.type && xi.type->kind == TypeKind::Procedural)
@@ -628,6 +678,8 @@ CppExpr Emitter::addressOf(const ast::Expr &x) {
   if ((xi.type && xi.type->kind == TypeKind::Void) ||
       (xi.ref == RefKind::Parameter && xi.symbol && xi.symbol->mode == Param::Mode::Const))
     return {"pas::AddrOf(" + expr(x).text + ")"};
+  if (const auto *d = ast::As<ast::DerefExpr>(&x)) // @p^ is p (nil stays nil)
+    return expr(*d->operand);
   return {"&" + sub(x, kUnary), kUnary};
 }
 
@@ -687,6 +739,8 @@ CppExpr Emitter::binary(const ast::BinaryExpr &e, bool loose) {
   case ast::BinaryOp::Add:
   case ast::BinaryOp::Sub:
   case ast::BinaryOp::Mul: {
+    if (CppExpr pc; pcharBinary(e, pc)) // {$X+}: P + I, P - Q (emit_pchar.cpp)
+      return pc;
     const char *op = e.op == ast::BinaryOp::Add ? "+" : e.op == ast::BinaryOp::Sub ? "-" : "*";
     const int prec = e.op == ast::BinaryOp::Mul ? kMultiplicative : kAdditive;
     if (t && t->kind == TypeKind::Set)
@@ -762,6 +816,8 @@ CppExpr Emitter::binary(const ast::BinaryExpr &e, bool loose) {
   case ast::BinaryOp::Ge: {
     if (info.value && IsStringLike(lt) && IsStringLike(rt))
       return constant(*info.value, t);
+    if (CppExpr pc; pcharBinary(e, pc)) // a PChar compared with a char array (emit_pchar.cpp)
+      return pc;
     const char *op = e.op == ast::BinaryOp::Eq   ? "=="
                      : e.op == ast::BinaryOp::Ne ? "!="
                      : e.op == ast::BinaryOp::Lt ? "<"

@@ -105,6 +105,7 @@ void Emitter::stmt(const ast::Stmt &s) {
     const auto &r = ast::Cast<ast::RepeatStmt>(s);
     breakables_.push_back(Breakable{true, ++nextLoopId_, false});
     w_.open("do");
+    pollInLoop();
     stmts(r.stmts);
     if (r.until_loc.IsValid())
       w_.setSourceLine(lineOf(r.until_loc));
@@ -248,20 +249,30 @@ bool Emitter::appendablePart(const ast::Expr &e, const Symbol *target) const {
 void Emitter::assign(const ast::AssignStmt &s) {
   if (appendAssign(s))
     return;
+  // `@P := Ptr`: the procedural variable P takes the routine address Ptr holds
+  if (const auto *u = ast::As<ast::UnaryExpr>(s.target.get());
+      u && u->op == ast::UnaryOp::AddressOf) {
+    const Type *vt = p_.info(*s.value).type;
+    const std::string v = expr(*u->operand).text;
+    if (vt && vt->kind == TypeKind::Nil)
+      w_.line(v + " = nullptr;");
+    else
+      w_.line(v + " = reinterpret_cast<" + cppType(p_.info(*u->operand).type) + ">(" +
+              expr(*s.value).text + ");");
+    return;
+  }
   const ExprInfo &ti = p_.info(*s.target);
   std::string target;
   if (ti.ref == RefKind::FunctionResult)
     target = CppName(ti.routine->name) + "_result";
   else
-    target = expr(*s.target).text;
+    target = lvalue(*s.target);
   // 8- and 16-bit integer targets narrow as TP stores them, so the value may be computed
   // modulo 2^16 (no cast needed on i := i + 1)
   const Type *tt = ti.type;
   const bool loose = IsIntegerLike(tt) && IntBits(IntKindOf(tt)) <= 16;
   std::string value = loose ? exprLoose(*s.value).text : expr(*s.value).text;
-  const ExprInfo &si = p_.info(*s.value);
-  if (si.conversion == Conversion::StringToCharArray)
-    value = initializer(*s.value, tt);
+  value = converted(*s.value, tt, value); // char arrays, {$X+}'s PChars (emit_pchar.cpp)
   // an untyped pointer (pointer, @x under {$T-}) stored in a typed one
   value = typedPointer(tt, *s.value, value);
   // {$R+}: a value that may lie outside the target's range is checked (run-time error 201)
@@ -276,6 +287,7 @@ void Emitter::assign(const ast::AssignStmt &s) {
 void Emitter::loopBody(const std::string &head, const ast::Stmt &body) {
   breakables_.push_back(Breakable{true, ++nextLoopId_, false});
   w_.open(head);
+  pollInLoop();
   nested(body);
   w_.close();
   const Breakable b = breakables_.back();
@@ -312,10 +324,12 @@ void Emitter::callStmt(const ast::Expr &call) {
     const auto *c = ast::As<ast::CallExpr>(&call);
     const ast::Expr &p = *c->args[0];
     const Type *pt = p_.info(p).type;
-    if (info.builtin->id == Builtin::New)
-      w_.line(expr(p).text + " = new " + cppType(pt->base) + "{};");
-    else
-      w_.line("delete " + expr(p).text + ";");
+    // pas::New: heap overflow is error 203 at this line; pas::Dispose(nil) is error 204
+    (void)pt;
+    // (lvalue: Dispose(PEntry(Item)) of a pointer variable's typecast is Item's storage, which
+    // pas::Dispose takes by reference)
+    w_.line(std::string(info.builtin->id == Builtin::New ? "pas::New(" : "pas::Dispose(") +
+            lvalue(p) + ");");
     return;
   }
   if (info.ref == RefKind::BuiltinCall && info.builtin && info.builtin->id == Builtin::Continue) {
@@ -380,7 +394,16 @@ void Emitter::forStmt(const ast::ForStmt &s) {
     head = "for (" + v + " = " + start + "; " + v + (s.downto ? " >= " : " <= ") +
            sub(*s.stop, kRelational + 1) + "; " + (s.downto ? "--" : "++") + v + ")";
   } else {
-    const std::string r = v + "_for";
+    // the range's name: the variable's own (a unit's global is written qualified, u::Row; a
+    // field or an element is named after its record or array: with1.Col, Cells[1])
+    std::size_t from = 0;
+    for (std::size_t k = v.find("::"); k != std::string::npos && k < v.find_first_of(".[");
+         k = v.find("::", k + 2))
+      from = k + 2;
+    std::size_t to = from;
+    while (to < v.size() && (std::isalnum(static_cast<unsigned char>(v[to])) || v[to] == '_'))
+      ++to;
+    const std::string r = v.substr(from, to - from) + "_for";
     head = std::string("for (pas::") + (s.downto ? "ForDownRange " : "ForRange ") + r + "(" + v +
            ", " + expr(*s.start).text + ", " + expr(*s.stop).text + "); " + r + "; " + r +
            ".next())";

@@ -62,6 +62,9 @@ private:
   bool declareAheadForPointer(const sema::Type *t);
   void emitVar(const ast::VarDecl &d, DeclMode mode);
   std::string qualify(const std::string &unit, const std::string &name) const;
+  std::string lvalue(const ast::Expr &e);
+  bool memberTypeClashes(const sema::Type *owner, const std::string &text) const;
+  std::unordered_map<const sema::Field *, std::string> fieldAliases_; // see emitTypeDefinition
   void preamble(const std::string &what);
   std::string unitInclude(const std::string &name) const;
   void emitRoutine(const ast::RoutineDecl &d);
@@ -115,8 +118,14 @@ private:
   CppExpr constant(const sema::ConstValue &v, const sema::Type *t);
   std::string argument(const ast::Expr &e, const sema::Param *p);
   bool rangeChecksAt(SourceLoc loc) const { return switchAt(loc, "R"); }
-  bool switchAt(SourceLoc loc, const char *letter) const; // {$X+} in force at loc
+  // {$X+} in force at loc (byDefault: the switch's state without a directive)
+  bool switchAt(SourceLoc loc, const char *letter, bool byDefault = false) const;
   bool isStringObject(const ast::Expr &e) const; // C++ type is a pas::String
+
+  // ---- emit_pchar.cpp: {$X+}'s null-terminated strings (issue 14)
+  // `text` (the C++ of e) with the PChar or char-array conversion sema recorded on e applied.
+  std::string converted(const ast::Expr &e, const sema::Type *to, const std::string &text);
+  bool pcharBinary(const ast::BinaryExpr &e, CppExpr &out); // P + I, P - Q
 
   // ---- emit_object.cpp
   std::string methodHead(const sema::Routine &r, const std::string &qualifier);
@@ -130,6 +139,28 @@ private:
   bool rootedInConst(const ast::Expr &e) const;
   std::string objectInitializer(const ast::RecordInit &init, const sema::Type *obj);
   std::string constructorArgs(const ast::Expr &second, const sema::Routine &r);
+
+  // ---- emit_code_address.cpp: the Objects unit's addresses (docs/codegen.md)
+  std::string localCodeName(const sema::Routine &r) const; // Name_far
+  void emitLocalCode(const sema::Routine &r); // pas::LocalCode Name_far{Name}; once
+  CppExpr methodCode(const ast::Expr &x);     // @T.M
+  CppExpr vmtOffset(const std::vector<ast::ExprPtr> &args); // Ofs(TypeOf(T)^)
+  std::string rootType(const sema::Type *t) const;          // the hierarchy's root class
+  void emitZeroFields(const sema::Type *t);   // TObject.Init's zero-fill, per object type
+  static bool ZeroingInit(const sema::Routine &r); // TObject.Init of the Objects unit
+  std::unordered_set<const sema::Routine *> localCodes_;
+
+  // ---- emit_dosmachine.cpp: absolute, Mem/Port, Seg/Ofs/Ptr, interrupt procedures, guards
+  const sema::AbsoluteAt *absoluteOf(const sema::Symbol &s) const;
+  std::string variableRef(const sema::Symbol &s) const; // a use of a variable (absolute: X())
+  bool emitAbsoluteVar(const std::vector<sema::Symbol *> &syms, DeclMode mode);
+  CppExpr machineIndex(const ast::IndexExpr &e, const sema::BuiltinInfo &b);
+  CppExpr machineBuiltin(const sema::BuiltinInfo &b, const std::vector<ast::ExprPtr> *args);
+  bool segOfsSpecialForm(const sema::BuiltinInfo &b, const ast::Expr &arg, CppExpr &out);
+  std::string interruptParams() const;
+  void interruptPrologue(const sema::Routine &r);
+  void pollInLoop();
+
 
   // ---- types (emit_decl.cpp; emit_layout.cpp: TP's data layout)
   // The C++ type of a Pascal variable of type t (a field, an element, a variable, a

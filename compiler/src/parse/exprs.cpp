@@ -207,7 +207,7 @@ ast::ExprPtr Parser::ParseStringPieces() {
 
 // factor = designator | unsigned-constant | "nil" | set-constructor | "(" expression ")"
 //        | "not" factor | "@" factor | ( "+" | "-" ) factor | "inherited" ident
-//        | "string" "(" expression ")"
+//        | "string" "(" expression ")" | "file" "(" expression ")"
 ast::ExprPtr Parser::ParseFactor() {
   DepthGuard guard(*this);
   if (!guard.ok())
@@ -267,6 +267,10 @@ ast::ExprPtr Parser::ParseFactor() {
   case TokenKind::KwInherited:
   case TokenKind::KwString:
     return ParseDesignator();
+  case TokenKind::KwFile:
+    if (Kind(1) == TokenKind::LParen)
+      return ParseDesignator(); // file(F): a typecast to the untyped file type
+    break;
   default:
     break;
   }
@@ -274,7 +278,7 @@ ast::ExprPtr Parser::ParseFactor() {
   return Error_Expr(loc);
 }
 
-// designator = ( ident | "inherited" ident | "string" ) { selector }
+// designator = ( ident | "inherited" ident | "string" | "file" ) { selector }
 ast::ExprPtr Parser::ParseDesignator() {
   SourceLoc loc = Loc();
   ast::ExprPtr base;
@@ -283,8 +287,8 @@ ast::ExprPtr Parser::ParseDesignator() {
     auto e = Make<ast::InheritedExpr>(loc);
     e->method = ParseIdent();
     base = std::move(e);
-  } else if (At(TokenKind::KwString)) {
-    // string(x): a typecast to string
+  } else if (At(TokenKind::KwString) || (At(TokenKind::KwFile) && Kind(1) == TokenKind::LParen)) {
+    // string(x), file(F): typecasts to string and to the untyped file type
     auto e = Make<ast::NameExpr>(loc);
     e->name = IdentFrom(Consume());
     base = std::move(e);
@@ -301,7 +305,8 @@ ast::ExprPtr Parser::ParseDesignator() {
   return ParseSelectors(std::move(base));
 }
 
-// selector = "." ident | "[" expression { "," expression } "]" | "^" | "(" args ")"
+// selector = "." ident | "[" expression [":" expression] { "," expression } "]" | "^"
+//          | "(" args ")"          (the ":" form is Mem[segment:offset])
 ast::ExprPtr Parser::ParseSelectors(ast::ExprPtr base) {
   while (true) {
     SourceLoc loc = base->loc;
@@ -317,12 +322,9 @@ ast::ExprPtr Parser::ParseSelectors(ast::ExprPtr base) {
       e->base = std::move(base);
       do {
         e->indices.push_back(ParseExpr());
-        if (At(TokenKind::Colon)) {
-          // Mem[seg:ofs], MemW[...], MemL[...]: real-mode memory, meaningless here.
-          Report(Loc(), DiagId::not_supported, "direct memory access ('Mem[segment:offset]')");
-          Consume();
-          ParseExpr();
-        }
+        // Mem[seg:ofs], MemW[...], MemL[...]: sema checks that the base is one of them
+        if (!e->offset && Accept(TokenKind::Colon))
+          e->offset = ParseExpr();
       } while (Accept(TokenKind::Comma));
       Expect(TokenKind::RBracket);
       base = std::move(e);

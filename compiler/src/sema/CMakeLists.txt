@@ -4,9 +4,14 @@ add_library(roopc_sema STATIC
   builtins.cpp
   check.cpp
   check_call.cpp
+  check_code_address.cpp
+  check_dosmachine.cpp
   check_expr.cpp
+  check_labels.cpp
+  check_filerec.cpp
   check_object.cpp
   check_observed.cpp
+  check_pchar.cpp
   check_stmt.cpp
   check_system.cpp
   check_types.cpp

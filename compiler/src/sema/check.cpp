@@ -3,6 +3,7 @@
 #include "sema/check.hpp"
 
 #include "sema/checker.hpp"
+#include "sema/pchar.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -15,10 +16,19 @@ CheckedProgram Check(const ast::Module &module, const SourceManager &sources,
                      diag::DiagnosticEngine &diags, const CheckOptions &options) {
   CheckedProgram out;
   out.module = &module;
-  out.types = std::make_unique<TypeTable>();
-  out.symbols = std::make_unique<SymbolTable>();
-  out.exprs.resize(module.node_count);
-  out.typeOf.resize(module.node_count, nullptr);
+  // The side tables live in the module's table arena (the tokens' pages, reused).
+  const std::shared_ptr<Arena> &memory = module.TableArena();
+  out.types = std::make_unique<TypeTable>(memory);
+  out.symbols = std::make_unique<SymbolTable>(memory);
+  ExprInfo blank; // every entry keeps its constant value in the table arena too
+  blank.value.use_memory(memory.get());
+  out.exprs = ast::NodeTable<ExprInfo>(memory, module.node_count, blank);
+  out.typeOf = ast::NodeTable<const Type *>(memory, module.node_count, nullptr);
+  // Room for about one declaration in ten nodes (the benchmark: one in eleven), fewer routines
+  // and with statements; more only grows them.
+  out.declared = ast::NodeMap<std::vector<Symbol *>>(memory, module.node_count / 8 + 16);
+  out.routines = ast::NodeMap<Routine *>(memory, module.node_count / 32 + 16);
+  out.withFirstBinding = ast::NodeMap<int>(memory, module.node_count / 128 + 16);
   out.layout = options.layout;
   Checker checker(module, sources, diags, options, out);
   checker.run();
@@ -29,12 +39,6 @@ Checker::Checker(const ast::Module &module, const SourceManager &sources,
                  diag::DiagnosticEngine &diags, const CheckOptions &options, CheckedProgram &out)
     : module_(module), sources_(sources), diags_(diags), options_(options), out_(out),
       types_(*out.types), symbols_(*out.symbols) {}
-
-ExprInfo &Checker::infoOf(const ast::Node &n) {
-  if (n.id >= out_.exprs.size())
-    out_.exprs.resize(n.id + 1);
-  return out_.exprs[n.id];
-}
 
 void Checker::notSupported(SourceLoc loc, const std::string &what) {
   diags_.Report(loc, DiagId::sema_not_supported, what);
@@ -53,6 +57,11 @@ void Checker::run() {
   declarePredefined();
   // used units' interface symbols sit between System and the module's own declarations
   importScope_ = symbols_.pushScope(out_.systemScope, nullptr);
+  // `System.Close(F)`, `System.Delete(S, 1, 1)`: the System unit's name qualifies its
+  // identifiers as any unit's does (objects with a Close method call the standard one so)
+  Symbol *system = symbols_.newSymbol(Symbol::Kind::Module, "System");
+  system->unitScope = out_.systemScope;
+  importScope_->byName["system"] = system;
   out_.globalScope = symbols_.pushScope(importScope_, nullptr);
   scope_ = out_.globalScope;
   if (module_.module_kind == ast::ModuleKind::Unit) {
@@ -93,6 +102,7 @@ void Checker::declarePredefined() {
   type("text", types_.text());
   type("pointer", types_.untypedPointer());
   type("TVarRec", varRecType());
+  declarePredefinedIssue14(); // PChar, and `file` for file(F) typecasts (check_pchar.cpp)
   auto constant = [&](const char *name, ConstValue v) {
     Symbol *s = symbols_.newSymbol(Symbol::Kind::Constant, name);
     s->type = v.type;
@@ -128,6 +138,11 @@ void Checker::declarePredefined() {
     s->builtin = &b;
     symbols_.declare(scope_, s);
   }
+  // `System.Insert(...)`: System's identifiers qualified by the unit's name, as inside a
+  // TCollection descendant, whose methods Insert and Delete hide the string routines
+  Symbol *sys = symbols_.newSymbol(Symbol::Kind::Module, "System");
+  sys->unitScope = scope_;
+  symbols_.declare(scope_, sys);
 }
 
 void Checker::checkUses(const std::vector<ast::UsedUnit> &uses) {
@@ -153,6 +168,8 @@ void Checker::checkUses(const std::vector<ast::UsedUnit> &uses) {
         unitScope->byName[Lower(s->name)] = s;
         unitScope->ordered.push_back(s);
       }
+    if (found->builtinUnit)
+      builtinUnits_.insert(Lower(found->unitName));
     Symbol *m = symbols_.newSymbol(Symbol::Kind::Module, found->unitName);
     m->unitScope = unitScope;
     m->unit = Lower(found->unitName);
@@ -179,14 +196,18 @@ Symbol *Checker::declare(Symbol::Kind kind, const ast::Ident &name) {
 
 void Checker::checkBlock(const ast::Block &block) {
   labels_.emplace_back();
+  std::vector<int> savedBarriers;
+  savedBarriers.swap(jumpBarriers_);
   checkDecls(block.decls);
   checkUnresolvedForwards(scope_);
   if (block.body) {
     stmtDepth_ = 0;
     checkStmts(block.body->stmts);
+    finishLabels();
   } else if (block.asm_body) {
     notSupported(block.asm_body->loc, "an assembler routine");
   }
+  jumpBarriers_.swap(savedBarriers);
   labels_.pop_back();
 }
 
@@ -342,7 +363,12 @@ void Checker::checkTypedConstInit(const ast::Expr &init, const Type *type) {
   }
   // A string typed constant may be initialised by a char; arrays of char by a string.
   checkExpr(init);
-  if (type->kind == TypeKind::Pointer && IsGlobalAddress(init)) {
+  if (IsCodeAddressConstant(init)) {
+    checkAssignable(init, type); // Load: @T.Load, VmtLink: Ofs(TypeOf(T)^) (TStreamRec)
+    return;
+  }
+  if (type->kind == TypeKind::Pointer &&
+      (IsGlobalAddress(init) || (IsCharPointer(type) && isGlobalCharArray(init)))) {
     checkAssignable(init, type); // an address constant: P: PWord = @Target
     return;
   }
@@ -374,23 +400,19 @@ void Checker::checkTypeDecl(const ast::TypeDecl &d) {
 
 void Checker::checkVarDecl(const ast::VarDecl &d) {
   const Type *t = d.type ? resolveType(*d.type) : types_.error();
-  if (d.absolute)
-    notSupported(d.absolute->loc, "'absolute'");
+  AbsoluteAt at;
+  const bool absolute = d.absolute && checkAbsolute(d, at); // check_dosmachine.cpp
   std::vector<Symbol *> syms;
   for (const ast::Ident &name : d.names) {
     Symbol *s = declare(Symbol::Kind::Variable, name);
     s->type = t;
     syms.push_back(s);
+    if (absolute) {
+      out_.absolutes[s] = at;
+      s->addressed = true; // bytes at an address, or another variable's: TP's layout
+    }
   }
   out_.declared[d.id] = std::move(syms);
-}
-
-void Checker::checkLabelDecl(const ast::LabelDecl &d) {
-  if (labels_.empty())
-    return; // outside a block (the parser has reported it)
-  for (const ast::Ident &l : d.labels)
-    if (!labels_.back().insert(Lower(l.name)).second)
-      diags_.Report(l.loc, DiagId::duplicate_identifier, l.name);
 }
 
 Routine *Checker::makeRoutine(const ast::RoutineHeading &h) {
@@ -513,6 +535,8 @@ void Checker::checkRoutineDecl(const ast::RoutineDecl &d) {
     }
   }
   out_.routines[d.id] = r;
+  if (h.directives.interrupt || r->interrupt)
+    checkInterruptHeading(d, r); // check_dosmachine.cpp
   if (!d.body)
     return;
   r->defined = true;

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "ast/ast.hpp"
+#include "ast/node_table.hpp"
 #include "diag/diagnostic.hpp"
 #include "sema/boxed.hpp"
 #include "sema/builtins.hpp"
@@ -52,25 +53,33 @@ enum class RefKind : std::uint8_t {
   ProcVarCall,    // a call through a procedural value: F(3), Ops[i](1, 2), V
   VarTypecast,    // T(x) reinterpreting the variable x (or an untyped parameter) as a T
   ConstArray,     // [a, b, ...] passed for an `array of const` (type: that open array)
+  // the Objects unit's idioms (check_code_address.cpp):
+  MethodCode,     // @T.M: the code of a method or constructor as a pointer (staticOwner: T)
+  VmtOffset,      // Ofs(TypeOf(T)^) / Ofs(TypeOf(x)^): the VMT identity of a type as a word
 };
 
+// One per node of the tree (CheckedProgram::exprs): the largest table of a translation, so the
+// fields are ordered by size (pointers, ints, then the small ones), which keeps it at 80 bytes
+// instead of 96 with padding between them (bench/NOTES.md).
 struct ExprInfo {
   const Type *type = nullptr;      // the TP type; null until checked
   Boxed<ConstValue> value;         // set for constant expressions (boxed.hpp: why not optional)
-  RefKind ref = RefKind::Value;
-  bool assignable = false;         // a variable reference (may be the target of := or var)
   Symbol *symbol = nullptr;
   Routine *routine = nullptr;
   const BuiltinInfo *builtin = nullptr;
-  int withBinding = -1;            // index into CheckedProgram::withBindings
-  int fieldIndex = -1;             // Field/WithField: index into the record's fields
-  // Set on arguments and assignment sources: the conversion applied to reach the target type.
-  Conversion conversion = Conversion::None;
+  // Set on arguments and assignment sources (with `conversion` below): the type the
+  // conversion reaches.
   const Type *convertedTo = nullptr;
   // MethodCall: the method; staticOwner is set for a call bound at compile time to the
   // ancestor's implementation (T.M or inherited M).
   const Method *method = nullptr;
   const Type *staticOwner = nullptr;
+  int withBinding = -1;            // index into CheckedProgram::withBindings
+  int fieldIndex = -1;             // Field/WithField: index into the record's fields
+  // Set on arguments and assignment sources: the conversion applied to reach the target type.
+  Conversion conversion = Conversion::None;
+  RefKind ref = RefKind::Value;
+  bool assignable = false;         // a variable reference (may be the target of := or var)
   // A procedural value of a parameterless type, called where it stands (TP calls `F` in
   // `x := F + 1`, `Writeln(F)`, `Rec.Handler;`): the node is emitted as itself followed by
   // `()`; `type` is then the function's result (Void for a procedure).
@@ -93,6 +102,13 @@ struct UsedUnitInfo {
   std::string header; // runtimeUnit: the runtime header that declares it ("roopl/units/crt.hpp")
 };
 
+// A variable declared `absolute` (check_dosmachine.cpp): over another variable (`variable`,
+// the checked expression naming it) or at a constant address of the PC's memory.
+struct AbsoluteAt {
+  const ast::Expr *variable = nullptr;
+  std::uint16_t segment = 0, offset = 0;
+};
+
 struct CheckedProgram {
   const ast::Module *module = nullptr;
   std::unique_ptr<TypeTable> types;
@@ -100,14 +116,19 @@ struct CheckedProgram {
   Scope *systemScope = nullptr;
   Scope *globalScope = nullptr;
 
-  std::vector<ExprInfo> exprs;               // by node id (expressions)
-  std::vector<const Type *> typeOf;          // by node id (type denoters)
-  std::unordered_map<std::uint32_t, std::vector<Symbol *>> declared; // decl id -> its names
-  std::unordered_map<std::uint32_t, Routine *> routines;            // RoutineDecl id
+  // By node id, in the module's arena (ast/node_table.hpp).
+  ast::NodeTable<ExprInfo> exprs;            // by node id (expressions)
+  ast::NodeTable<const Type *> typeOf;       // by node id (type denoters)
+  ast::NodeMap<std::vector<Symbol *>> declared; // decl id -> its names
+  ast::NodeMap<Routine *> routines;             // RoutineDecl id
   std::vector<WithBinding> withBindings;
-  std::unordered_map<std::uint32_t, int> withFirstBinding; // WithStmt id -> first binding
+  ast::NodeMap<int> withFirstBinding;           // WithStmt id -> first binding
   // Routines (by their body's RoutineDecl id) that contain a `goto` or label statement.
   std::vector<UsedUnitInfo> units;
+  // The DOS machine: `absolute` variables, and whether the module declares an interrupt
+  // procedure (its loops then poll for the timer).
+  std::unordered_map<const Symbol *, AbsoluteAt> absolutes;
+  bool hasInterruptProcedures = false;
   std::string unitName; // for a unit: its name as declared (the C++ namespace, lower case)
   // A built-in unit whose C++ is in the runtime library (crt, dos): the header to include
   // instead of translating it. Set by the driver.
@@ -121,6 +142,10 @@ struct CheckedProgram {
   // The parameter and result types of the module's external routines (their C++ bodies see
   // them; sema/observed.hpp).
   std::vector<const Type *> externalTypes;
+  // A unit of the built-in unit directory (Crt, Dos, Printer, roopl, ...): its routines'
+  // var parameters of string types take every string type, as TP's standard routines do.
+  // Set by the driver.
+  bool builtinUnit = false;
 
   const ExprInfo &info(const ast::Expr &e) const { return exprs[e.id]; }
   const Type *typeOfNode(const ast::TypeNode &t) const { return typeOf[t.id]; }

@@ -51,6 +51,17 @@ const Type *Checker::checkCall(const ast::CallExpr *call, const ast::Expr &calle
   }
   if (const auto *fe = ast::As<ast::FieldExpr>(&callee)) {
     Symbol *s = qualifiedSymbol(*fe);
+    if (!s)
+      if (const auto *base = ast::As<ast::NameExpr>(fe->base.get()))
+        if (const ExprInfo &bi = infoOf(*base); bi.symbol && bi.symbol->kind == Symbol::Kind::Module) {
+          // Unit.Name where the unit has no Name
+          diags_.Report(fe->field.loc, DiagId::unknown_identifier,
+                        base->name.name + "." + fe->field.name);
+          if (args)
+            for (const ast::ExprPtr &a : *args)
+              checkExpr(*a);
+          return types_.error();
+        }
     if (!s && procFieldCallee(*fe)) {
       // Rec.Handler(x), P^.OnEvent(x), Obj.Callback: a field of a procedural type, called
       const ast::Expr *savedNoCall = noProcCall_;
@@ -143,6 +154,8 @@ bool Checker::procFieldCallee(const ast::FieldExpr &fe) {
 const Type *Checker::checkUserCall(const ast::Expr &callee, Routine *r,
                                    const std::vector<ast::ExprPtr> *args, ExprInfo &info) {
   noteCall(r);
+  if (r->interrupt)
+    diags_.Report(callee.loc, DiagId::interrupt_called, r->name);
   const std::size_t n = args ? args->size() : 0;
   if (n != r->params.size()) {
     const std::size_t want = r->params.size();
@@ -153,8 +166,11 @@ const Type *Checker::checkUserCall(const ast::Expr &callee, Routine *r,
         checkExpr(*a);
     return r->result ? r->result : types_.voidType();
   }
+  const bool savedAnyVarString = anyVarString_;
+  anyVarString_ = r->symbol && builtinUnits_.count(Lower(r->symbol->unit)) != 0;
   for (std::size_t i = 0; i < n; ++i)
     checkArgument(*(*args)[i], r->params[i], i, r->name);
+  anyVarString_ = savedAnyVarString;
   info.ref = RefKind::RoutineCall;
   info.routine = r;
   return r->result ? r->result : types_.voidType();
@@ -235,11 +251,17 @@ const Type *Checker::checkBuiltinCall(const ast::Expr &callee, const BuiltinInfo
   }
   if (b.shape == BuiltinShape::HighLow)
     return checkHighLow(callee, b, args, info);
+  // Ofs(TypeOf(T)^): the VMT identity word, whatever Ofs does otherwise (check_code_address.cpp)
+  if (b.id == Builtin::Ofs && args)
+    if (const Type *t = checkVmtOffset(callee, *args, info))
+      return t;
   if (b.shape == BuiltinShape::SizeOfShape || b.shape == BuiltinShape::AddrShape ||
       b.shape == BuiltinShape::Unsupported)
     return checkSystemBuiltin(callee, b, args, info);
   if (b.shape == BuiltinShape::TypeOfShape)
     return checkTypeOf(callee, args, info);
+  if (b.shape == BuiltinShape::MachineShape)
+    return checkMachineBuiltin(callee, b, args, info);
   if (b.shape == BuiltinShape::NewDispose && args) {
     bool handled = false;
     const Type *t = checkNewDispose(callee, b, *args, info, statement, handled);
@@ -289,8 +311,17 @@ const Type *Checker::checkBuiltinCall(const ast::Expr &callee, const BuiltinInfo
       argTypes.push_back(t);
       const ExprInfo &ai = infoOf(a);
       argValues.push_back(ai.value ? &*ai.value : nullptr);
-      if (BuiltinArgIsVar(b, static_cast<int>(i)) && !IsError(t) && !ai.assignable) {
-        diags_.Report(a.loc, DiagId::var_arg_not_variable, i + 1, b.name);
+      // Dispose(PItem(Item)): a typecast of a pointer variable is one too (TP's variable
+      // typecast), as Turbo Vision's FreeItem overrides write it
+      const auto *cast = ast::As<ast::CallExpr>(&a);
+      const bool castVariable = b.id == Builtin::Dispose && cast && ai.ref == RefKind::Typecast &&
+                                cast->args.size() == 1 && infoOf(*cast->args[0]).assignable;
+      if (BuiltinArgIsVar(b, static_cast<int>(i)) && !IsError(t) && !ai.assignable &&
+          !castVariable) {
+        if (isPortElement(a))
+          diags_.Report(a.loc, DiagId::port_var_arg, ai.builtin->name);
+        else
+          diags_.Report(a.loc, DiagId::var_arg_not_variable, i + 1, b.name);
       }
       // FillChar, Move, BlockRead, BlockWrite see the bytes of their buffers
       if ((b.shape == BuiltinShape::FillCharShape && i == 0) ||
@@ -302,6 +333,8 @@ const Type *Checker::checkBuiltinCall(const ast::Expr &callee, const BuiltinInfo
         markObserved(t->base);
     }
   }
+  if (args)
+    pcharBuiltinArgs(b, *args, argTypes); // {$X+}: null-terminated strings (check_pchar.cpp)
   BuiltinCheck c = CheckBuiltinCall(b, argTypes, types_);
   if (!c.message.empty()) {
     SourceLoc loc = callee.loc;

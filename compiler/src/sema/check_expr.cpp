@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "sema/checker.hpp"
+#include "sema/pchar.hpp"
 
 namespace roopc::sema {
 
@@ -92,6 +93,8 @@ bool Checker::checkAssignable(const ast::Expr &e, const Type *to, std::string_vi
     return false;
   }
   Conversion c = AssignConversion(to, from);
+  if (c == Conversion::Incompatible)
+    c = pcharConversion(e, to, from); // {$X+}: PChar := 'text', PChar := Buf (check_pchar.cpp)
   // array[lo..hi] of char := 'exactly hi-lo+1 characters'
   if (c == Conversion::Incompatible && to->kind == TypeKind::Array && IsCharLike(to->base) &&
       info.value && (info.value->kind == ConstValue::Kind::String || IsCharLike(from))) {
@@ -194,7 +197,16 @@ const Type *Checker::checkExprInner(const ast::Expr &e, ExprInfo &info) {
     const Type *pt = checkExpr(*d.operand);
     if (IsError(pt))
       return pt;
-    if (pt->kind != TypeKind::Pointer || !pt->base) {
+    if (pt->kind == TypeKind::Pointer && !pt->base) {
+      // P^ of an untyped pointer: a variable without a type, as an untyped parameter is; TP
+      // takes it for untyped var/const arguments (Move, FillChar, BlockRead, user routines)
+      // and in variable typecasts (TBytes(P^)[i])
+      ExprInfo &self = infoOf(e);
+      self.ref = RefKind::Deref;
+      self.assignable = true;
+      return untypedType();
+    }
+    if (pt->kind != TypeKind::Pointer) {
       diags_.Report(e.loc, DiagId::not_a_pointer, quote(pt));
       return types_.error();
     }
@@ -221,6 +233,14 @@ const Type *Checker::checkExprInner(const ast::Expr &e, ExprInfo &info) {
 }
 
 const Type *Checker::checkName(const ast::NameExpr &e, ExprInfo &info, bool asCallee) {
+  if (&e == resultTarget_) { // F in `F[i] := c` (checkAssign): F's result
+    Symbol *sym = routineNamed(e);
+    info.ref = RefKind::FunctionResult;
+    info.symbol = sym;
+    info.routine = sym->routine;
+    info.assignable = true;
+    return sym->routine->result;
+  }
   // Fields of the records of enclosing `with` statements come first, innermost first.
   for (auto it = withStack_.rbegin(); it != withStack_.rend(); ++it) {
     const WithBinding &b = out_.withBindings[static_cast<std::size_t>(*it)];
@@ -438,6 +458,8 @@ const Type *Checker::checkBinary(const ast::BinaryExpr &e, ExprInfo &info) {
     diags_.Report(e.op_loc, DiagId::bad_operands, ast::Spelling(e.op), quote(lt), quote(rt));
     return types_.error();
   }
+  if (const Type *r = checkPCharBinary(e, lt, rt)) // P + I, P - Q, P < Q (check_pchar.cpp)
+    return r;
   if (lt->kind == TypeKind::Pointer || lt->kind == TypeKind::Nil ||
       rt->kind == TypeKind::Pointer || rt->kind == TypeKind::Nil) {
     if ((e.op == ast::BinaryOp::Eq || e.op == ast::BinaryOp::Ne) && Comparable(lt, rt))
@@ -574,14 +596,23 @@ const Type *Checker::checkField(const ast::FieldExpr &e, ExprInfo &info) {
 }
 
 const Type *Checker::checkIndex(const ast::IndexExpr &e, ExprInfo &info) {
+  if (const BuiltinInfo *machine = machineArrayOf(*e.base)) // Mem[seg:ofs], Port[p]
+    return checkMachineIndex(e, *machine, info);
+  if (e.offset) {
+    diags_.Report(e.offset->loc, DiagId::segment_offset_outside_mem);
+    checkExpr(*e.offset);
+  }
   const Type *cur = checkExpr(*e.base);
   // the TVarRecs of an array of const are the caller's, read only (pas::ConstArgs)
-  const bool assignable = infoOf(*e.base).assignable && !(cur && cur->arrayOfConst);
+  bool assignable = infoOf(*e.base).assignable && !(cur && cur->arrayOfConst);
   for (const ast::ExprPtr &ix : e.indices) {
     const Type *it = checkExpr(*ix);
     if (IsError(cur) || IsError(it))
       cur = types_.error();
-    else if (cur->kind == TypeKind::Array) {
+    else if (IsCharPointer(cur) && extendedSyntax(ix->loc)) {
+      cur = checkPCharIndex(*ix, it); // P[I] (check_pchar.cpp)
+      assignable = true;
+    } else if (cur->kind == TypeKind::Array) {
       if (!IsOrdinal(it) || !Comparable(cur->index, it)) {
         diags_.Report(ix->loc, DiagId::type_mismatch, quote(cur->index), quote(it));
         cur = types_.error();

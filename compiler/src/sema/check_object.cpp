@@ -124,6 +124,7 @@ const Type *Checker::resolveObjectType(const ast::ObjectType &node) {
       o.hasVmt = ps->type->object->hasVmt;
     }
   }
+  markZeroInit(obj);
   for (const ast::ObjectField &f : node.fields) {
     const Type *ft = f.group.type ? resolveType(*f.group.type) : types_.error();
     for (const ast::Ident &n : f.group.names) {
@@ -560,6 +561,15 @@ const Type *Checker::checkTypeOf(const ast::Expr &callee, const std::vector<ast:
       shadowed = shadowed ||
                  withBindingHas(out_.withBindings[static_cast<std::size_t>(b)], n->name.name);
     if (s && !shadowed && s->kind == Symbol::Kind::TypeName) {
+      t = s->type;
+      ExprInfo &ai = infoOf(a);
+      ai.ref = RefKind::TypeName;
+      ai.symbol = s;
+      ai.type = t;
+    }
+  } else if (const auto *f = ast::As<ast::FieldExpr>(&a)) {
+    // TypeOf(Objects.TCollection): a unit-qualified type name
+    if (Symbol *s = qualifiedSymbol(*f); s && s->kind == Symbol::Kind::TypeName) {
       t = s->type;
       ExprInfo &ai = infoOf(a);
       ai.ref = RefKind::TypeName;

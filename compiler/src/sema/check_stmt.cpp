@@ -67,22 +67,12 @@ void Checker::checkStmt(const ast::Stmt &s) {
   case ast::NodeKind::WithStmt:
     checkWith(ast::Cast<ast::WithStmt>(s));
     return;
-  case ast::NodeKind::LabeledStmt: {
-    const auto &l = ast::Cast<ast::LabeledStmt>(s);
-    if (!labels_.back().count(Lower(l.label.name)))
-      diags_.Report(l.label.loc, DiagId::undeclared_label, l.label.name);
-    else if (stmtDepth_ != 1)
-      notSupported(l.label.loc, "a label inside a structured statement");
-    if (l.stmt)
-      checkStmt(*l.stmt);
+  case ast::NodeKind::LabeledStmt:
+    checkLabeledStmt(ast::Cast<ast::LabeledStmt>(s));
     return;
-  }
-  case ast::NodeKind::GotoStmt: {
-    const auto &g = ast::Cast<ast::GotoStmt>(s);
-    if (!labels_.back().count(Lower(g.label.name)))
-      diags_.Report(g.label.loc, DiagId::undeclared_label, g.label.name);
+  case ast::NodeKind::GotoStmt:
+    checkGoto(ast::Cast<ast::GotoStmt>(s));
     return;
-  }
   case ast::NodeKind::AsmStmt:
     return; // the parser reported it
   default:
@@ -90,15 +80,21 @@ void Checker::checkStmt(const ast::Stmt &s) {
   }
 }
 
+// The routine a bare name denotes where it could be a function's result (not a field of an
+// enclosing `with`), or null.
+Symbol *Checker::routineNamed(const ast::NameExpr &n) {
+  for (int b : withStack_)
+    if (withBindingHas(out_.withBindings[static_cast<std::size_t>(b)], n.name.name))
+      return nullptr;
+  Symbol *sym = scope_->lookup(n.name.name);
+  return sym && sym->kind == Symbol::Kind::Routine ? sym : nullptr;
+}
+
 void Checker::checkAssign(const ast::AssignStmt &s) {
   const Type *target = nullptr;
   // `F := x` inside F (or a routine nested in F) assigns F's result.
   if (const auto *n = ast::As<ast::NameExpr>(s.target.get())) {
-    bool withField = false;
-    for (int b : withStack_)
-      withField =
-          withField || withBindingHas(out_.withBindings[static_cast<std::size_t>(b)], n->name.name);
-    Symbol *sym = withField ? nullptr : scope_->lookup(n->name.name);
+    Symbol *sym = routineNamed(*n);
     if (sym && sym->kind == Symbol::Kind::Routine) {
       ExprInfo &ti = infoOf(*n);
       if (isFunctionResultName(sym)) {
@@ -116,13 +112,44 @@ void Checker::checkAssign(const ast::AssignStmt &s) {
       }
     }
   }
+  // `@P := Ptr` (also `@P := @Routine`, `@P := nil`): the procedural variable P takes the
+  // routine address an untyped or typed pointer holds (TP's rule: @P of a procedural variable
+  // is the address it holds)
+  if (const auto *u = ast::As<ast::UnaryExpr>(s.target.get());
+      u && u->op == ast::UnaryOp::AddressOf) {
+    const ast::Expr *savedNoCall = noProcCall_;
+    noProcCall_ = u->operand.get();
+    const Type *pt = checkExpr(*u->operand);
+    noProcCall_ = savedNoCall;
+    const Type *vt = checkExpr(*s.value);
+    if (IsError(pt) || IsError(vt))
+      return;
+    if (pt->kind != TypeKind::Procedural || !infoOf(*u->operand).assignable) {
+      diags_.Report(s.target->loc, DiagId::not_assignable_expr);
+      return;
+    }
+    if (vt->kind != TypeKind::Pointer && vt->kind != TypeKind::Nil)
+      diags_.Report(s.value->loc, DiagId::type_mismatch, "'pointer'", quote(vt));
+    return;
+  }
+  // `F[i] := c` inside a string function F (or a routine nested in F) assigns a character of
+  // F's result, `F[0] := Chr(n)` its length: TP's idiom (in an expression F stays a call)
+  const ast::Expr *savedResultTarget = resultTarget_;
+  if (const auto *ix = ast::As<ast::IndexExpr>(s.target.get()))
+    if (const auto *n = ast::As<ast::NameExpr>(ix->base.get()))
+      if (Symbol *sym = routineNamed(*n); isFunctionResultName(sym) &&
+                                          sym->routine->result->kind == TypeKind::String) {
+        resultTarget_ = n;
+        sym->routine->resultAssigned = true;
+      }
   if (!target) {
     const ast::Expr *savedNoCall = noProcCall_;
     noProcCall_ = s.target.get(); // F := G assigns to F, it does not call it
     target = checkExpr(*s.target);
     noProcCall_ = savedNoCall;
+    resultTarget_ = savedResultTarget;
     const ExprInfo &ti = infoOf(*s.target);
-    if (!IsError(target) && !ti.assignable) {
+    if (!IsError(target) && !ti.assignable && !isPortElement(*s.target)) {
       diags_.Report(s.target->loc, DiagId::not_assignable_expr);
       checkExpr(*s.value);
       return;
@@ -199,20 +226,59 @@ void Checker::checkCase(const ast::CaseStmt &s) {
   checkStmts(s.else_stmts);
 }
 
+// Whether e (checked) is a variable TP 7 takes for a for loop's control variable (checkFor).
+bool Checker::fixedForVariable(const ast::Expr &e) {
+  const ExprInfo &i = infoOf(e);
+  switch (e.kind) {
+  case ast::NodeKind::NameExpr: {
+    if (i.ref == RefKind::WithField && i.withBinding >= 0) {
+      const WithBinding &b = out_.withBindings[static_cast<std::size_t>(i.withBinding)];
+      return !b.readOnly && b.type->kind == TypeKind::Record && b.record &&
+             fixedForVariable(*b.record);
+    }
+    const Symbol *sym = i.symbol;
+    if (!sym || (i.ref != RefKind::Variable && i.ref != RefKind::Parameter))
+      return false;
+    return (sym->kind == Symbol::Kind::Variable && (sym->level == level_ || sym->level == 0)) ||
+           (sym->kind == Symbol::Kind::Parameter && sym->mode == Param::Mode::Value &&
+            sym->level == level_);
+  }
+  case ast::NodeKind::FieldExpr: {
+    const auto &f = ast::Cast<ast::FieldExpr>(e);
+    if (i.ref == RefKind::Variable) // Unit.Name
+      return i.symbol && i.symbol->kind == Symbol::Kind::Variable && i.symbol->level == 0;
+    return i.ref == RefKind::Field && fixedForVariable(*f.base);
+  }
+  case ast::NodeKind::IndexExpr: {
+    const auto &x = ast::Cast<ast::IndexExpr>(e);
+    for (const ast::ExprPtr &ix : x.indices)
+      if (!infoOf(*ix).value)
+        return false;
+    const Type *bt = infoOf(*x.base).type;
+    return i.ref == RefKind::Index && bt && bt->kind == TypeKind::Array &&
+           fixedForVariable(*x.base);
+  }
+  case ast::NodeKind::ParenExpr:
+    return fixedForVariable(*ast::Cast<ast::ParenExpr>(e).inner);
+  default:
+    return false;
+  }
+}
+
 void Checker::checkFor(const ast::ForStmt &s) {
   const Type *vt = checkExpr(*s.var);
-  const ExprInfo &vi = infoOf(*s.var);
   checkExpr(*s.start);
   checkExpr(*s.stop);
   if (IsError(vt))
     return;
-  const Symbol *sym = vi.symbol;
-  const bool simpleName = ast::As<ast::NameExpr>(s.var.get()) != nullptr;
-  const bool local =
-      sym && sym->level == level_ &&
-      (sym->kind == Symbol::Kind::Variable ||
-       (sym->kind == Symbol::Kind::Parameter && sym->mode == Param::Mode::Value));
-  if (!simpleName || vi.ref == RefKind::WithField || !local) {
+  // TP 7's rule: the control variable has a fixed address, one TP's code generator could
+  // name directly: a variable of the routine the loop is in (a local, a typed constant, a
+  // value parameter) or a global one (of the program or a unit), or a field of one, or an
+  // element at a constant index (Free Pascal's TP mode has the same rule: "record fields are
+  // also allowed in tp7"); not a var/const parameter, a variable of an enclosing routine, a
+  // pointer's target or an element at a variable index. "A simple local variable" is
+  // Delphi's rule.
+  if (!fixedForVariable(*s.var)) {
     diags_.Report(s.var->loc, DiagId::bad_for_variable);
     return;
   }
@@ -223,7 +289,9 @@ void Checker::checkFor(const ast::ForStmt &s) {
   checkAssignable(*s.start, vt);
   checkAssignable(*s.stop, vt);
   ++loopDepth_;
+  jumpBarriers_.push_back(s.id);
   checkStmt(*s.body);
+  jumpBarriers_.pop_back();
   --loopDepth_;
 }
 
@@ -278,7 +346,9 @@ void Checker::checkWith(const ast::WithStmt &s) {
     first = false;
     withStack_.push_back(index);
   }
+  jumpBarriers_.push_back(s.id);
   checkStmt(*s.body);
+  jumpBarriers_.pop_back();
   withStack_.resize(pushed);
 }
 

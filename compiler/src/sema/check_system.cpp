@@ -178,17 +178,30 @@ void Checker::checkArgument(const ast::Expr &a, const Param &p, std::size_t i,
     // untyped var/const parameter: any variable (const: any variable or typed constant)
     const ExprInfo &ai = infoOf(a);
     if (!IsError(at) && !ai.assignable && ai.ref != RefKind::Parameter)
-      diags_.Report(a.loc, DiagId::var_arg_not_variable, i + 1, routineName);
+      diags_.Report(a.loc, isPortElement(a) ? DiagId::port_var_arg : DiagId::var_arg_not_variable,
+                    isPortElement(a) ? std::string(ai.builtin->name) : std::to_string(i + 1),
+                    routineName);
     return;
   }
   if (p.mode == Param::Mode::Var) {
     if (!infoOf(a).assignable) {
-      diags_.Report(a.loc, DiagId::var_arg_not_variable, i + 1, routineName);
+      if (isPortElement(a))
+        diags_.Report(a.loc, DiagId::port_var_arg, infoOf(a).builtin->name);
+      else
+        diags_.Report(a.loc, DiagId::var_arg_not_variable, i + 1, routineName);
       return;
     }
     if (p.type->kind == TypeKind::Array && p.type->openArray) {
       if (!OpenArrayAccepts(p.type, at))
         diags_.Report(a.loc, DiagId::var_arg_type, quote(p.type), quote(at));
+      return;
+    }
+    // {$V-} (TP's relaxed var-string checking), and always for the routines of the built-in
+    // units (FSplit's DirStr, NameStr, ExtStr): a var parameter of a string type takes a
+    // string variable of any maximum length
+    if (p.type->kind == TypeKind::String && !IsError(at) && at->kind == TypeKind::String &&
+        at->maxLen != p.type->maxLen && (anyVarString_ || !switchOn(a.loc, "V", true))) {
+      infoOf(a).conversion = Conversion::VarStringProxy;
       return;
     }
     // a var parameter of an object type takes a descendant too
@@ -219,6 +232,8 @@ bool Checker::OpenArrayAccepts(const Type *open, const Type *actual) const {
 }
 
 const Type *Checker::checkAddressOf(const ast::Expr &x, ExprInfo &info, SourceLoc loc) {
+  if (const Type *t = checkMethodAddress(x, info, loc))
+    return t; // @T.M (check_code_address.cpp)
   Symbol *s = nullptr;
   if (const auto *n = ast::As<ast::NameExpr>(&x)) {
     bool withField = false;
@@ -231,10 +246,31 @@ const Type *Checker::checkAddressOf(const ast::Expr &x, ExprInfo &info, SourceLo
     s = qualifiedSymbol(*f);
   }
   if (s && s->kind == Symbol::Kind::Routine && s->routine && !s->routine->method) {
+    info.ref = RefKind::Value;
+    if (s->routine->level > 1) // @Nested: a far local routine (check_code_address.cpp)
+      return checkLocalRoutineAddress(s, infoOf(x), loc);
     // @Proc: the routine's address (ExitProc := @Done)
     ExprInfo &xi = infoOf(x);
     xi.type = procValue(s, xi, loc);
     info.ref = RefKind::Value;
+    return types_.untypedPointer();
+  }
+  // @@P of a procedural variable P: the address of the variable itself (@P is the address of
+  // the routine it holds)
+  if (const auto *inner = ast::As<ast::UnaryExpr>(&x); inner && inner->op == ast::UnaryOp::AddressOf) {
+    const ast::Expr *savedNoCall = noProcCall_;
+    noProcCall_ = inner->operand.get();
+    const Type *pt = checkExpr(*inner->operand);
+    noProcCall_ = savedNoCall;
+    if (IsError(pt))
+      return pt;
+    if (pt->kind != TypeKind::Procedural || !infoOf(*inner->operand).assignable) {
+      diags_.Report(loc, DiagId::address_needs_variable);
+      return types_.error();
+    }
+    ExprInfo &xi = infoOf(x);
+    xi.type = types_.untypedPointer();
+    xi.ref = RefKind::Value;
     return types_.untypedPointer();
   }
   const ast::Expr *savedNoCall = noProcCall_;
@@ -332,6 +368,9 @@ const Type *Checker::checkSystemBuiltin(const ast::Expr &callee, const BuiltinIn
 // parameters). The result of a variable typecast is itself a variable.
 const Type *Checker::checkOtherTypecast(const ast::Expr &callee, const Type *target,
                                         const ast::Expr &arg, ExprInfo &info) {
+  bool fileCast = false; // FileRec(F), TextRec(T), file(F): check_filerec.cpp
+  if (const Type *r = checkFileTypecast(callee, target, arg, info, fileCast); fileCast)
+    return r;
   const Type *from = infoOf(arg).type;
   const bool ptrT = target->kind == TypeKind::Pointer || target->kind == TypeKind::Procedural;
   const bool ptrF = from->kind == TypeKind::Pointer || from->kind == TypeKind::Procedural ||
@@ -339,6 +378,9 @@ const Type *Checker::checkOtherTypecast(const ast::Expr &callee, const Type *tar
   if (ptrT && ptrF) {
     info.ref = RefKind::Typecast;
     markPointerConversion(target, from);
+    // Pointer(P) of a pointer variable is itself a variable (TP's variable typecast): it
+    // can be assigned to and passed for a var parameter (`var Res: Pointer`)
+    info.assignable = infoOf(arg).assignable && from->kind != TypeKind::Nil;
     return target;
   }
   const ExprInfo &ai = infoOf(arg);

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "sema/check.hpp"
+#include "sema/labels.hpp"
 #include "sema/type_rules.hpp"
 
 namespace roopc::sema {
@@ -93,10 +94,19 @@ private:
   void checkStmt(const ast::Stmt &s);
   void checkStmts(const std::vector<ast::StmtPtr> &stmts);
   void checkAssign(const ast::AssignStmt &s);
+  Symbol *routineNamed(const ast::NameExpr &n);
+  const ast::Expr *resultTarget_ = nullptr; // F in `F[i] := c` inside string function F
   void checkCallStmt(const ast::CallStmt &s);
   void checkCase(const ast::CaseStmt &s);
   void checkFor(const ast::ForStmt &s);
+  bool fixedForVariable(const ast::Expr &e);
   void checkWith(const ast::WithStmt &s);
+
+  // ---- check_labels.cpp: labels and goto (labels.hpp)
+  void checkLabeledStmt(const ast::LabeledStmt &l);
+  void checkGoto(const ast::GotoStmt &g);
+  bool labelOfOuterBlock(const std::string &key) const;
+  void finishLabels();
 
   // ---- check_object.cpp: object types, methods, member access, New/Dispose, TypeOf
   struct Member {
@@ -194,8 +204,54 @@ private:
   // A parameterless function's procedural value used as a value: called (TP's rule).
   void callIfParameterless(const ast::Expr &e);
 
+  // ---- check_pchar.cpp: PChar and {$X+}'s null-terminated strings (issue 14)
+  void declarePredefinedIssue14();
+  bool extendedSyntax(SourceLoc loc) const; // {$X+} (TP's default) at loc
+  Conversion pcharConversion(const ast::Expr &e, const Type *to, const Type *from);
+  bool isGlobalCharArray(const ast::Expr &e);
+  const Type *checkPCharBinary(const ast::BinaryExpr &e, const Type *lt, const Type *rt);
+  const Type *checkPCharIndex(const ast::Expr &ix, const Type *indexType);
+  void pcharBuiltinArgs(const BuiltinInfo &b, const std::vector<ast::ExprPtr> &args,
+                        std::vector<const Type *> &types);
+  const Type *pchar_ = nullptr;
+
+  // ---- check_filerec.cpp: FileRec(F), TextRec(T), file(F) (issue 14)
+  const Type *checkFileTypecast(const ast::Expr &callee, const Type *target, const ast::Expr &arg,
+                                ExprInfo &info, bool &handled);
+  const Type *fileViewType(bool text); // TP's FileRec / TextRec, as sema lays them out
+  const Type *fileRecView_ = nullptr;
+  const Type *textRecView_ = nullptr;
+
+  // ---- check_code_address.cpp: what TP's Objects unit and its users take the address of
+  // @Nested as an untyped pointer (a far local routine, as TCollection.ForEach calls it)
+  const Type *checkLocalRoutineAddress(Symbol *s, ExprInfo &xi, SourceLoc loc);
+  // @T.M of a method or constructor (TStreamRec's Load and Store): null when `x` is not T.M
+  const Type *checkMethodAddress(const ast::Expr &x, ExprInfo &info, SourceLoc loc);
+  // Ofs(TypeOf(T)^) / Ofs(TypeOf(x)^): null when the argument does not have that shape
+  const Type *checkVmtOffset(const ast::Expr &callee, const std::vector<ast::ExprPtr> &args,
+                             ExprInfo &info);
+  // Whether a typed constant's initializer is one of these addresses (or @GlobalRoutine)
+  bool IsCodeAddressConstant(const ast::Expr &e);
+  // Marks the Objects unit's TObject (and, through the ancestor, its descendants)
+  void markZeroInit(Type *obj);
+
+  // ---- check_dosmachine.cpp: absolute, Mem/Port, Seg/Ofs/Ptr..., interrupt procedures
+  bool checkAbsolute(const ast::VarDecl &d, AbsoluteAt &at);
+  const BuiltinInfo *machineArrayOf(const ast::Expr &base); // Mem, MemW, MemL, Port, PortW
+  bool isPortElement(const ast::Expr &e);
+  const Type *checkMachineIndex(const ast::IndexExpr &e, const BuiltinInfo &b, ExprInfo &info);
+  const Type *checkMachineBuiltin(const ast::Expr &callee, const BuiltinInfo &b,
+                                  const std::vector<ast::ExprPtr> *args, ExprInfo &info);
+  bool segOfsSpecialForm(const BuiltinInfo &b, const ast::Expr &arg, ExprInfo &info,
+                         const Type *&result);
+  void checkInterruptHeading(const ast::RoutineDecl &d, Routine *r);
+
   // ---- helpers
-  ExprInfo &infoOf(const ast::Node &n);
+  ExprInfo &infoOf(const ast::Node &n) { // inline: called several times per node
+    if (n.id >= out_.exprs.size())
+      out_.exprs.resize(n.id + 1);
+    return out_.exprs[n.id];
+  }
   void notSupported(SourceLoc loc, const std::string &what);
   std::string quote(const Type *t) const { return "'" + PascalName(t) + "'"; }
   bool inRoutineChain(const Routine *r) const;
@@ -215,8 +271,11 @@ private:
   int withCounter_ = 0;        // per routine, for unique C++ names
   int stmtDepth_ = 0;          // nesting of the current statement inside its body
   int loopDepth_ = 0;          // enclosing loops of the current routine (for Break/Continue)
-  std::vector<std::unordered_set<std::string>> labels_; // declared labels per block
+  std::vector<BlockLabels> labels_; // labels and gotos per block, innermost last
+  std::vector<int> jumpBarriers_;   // the for/with statements around the current statement
   std::string unit_;        // namespace of the unit being checked, "" for a program
+  std::unordered_set<std::string> builtinUnits_; // used units that are built in (lower case)
+  bool anyVarString_ = false; // checking the arguments of a built-in unit's routine
   bool inInterface_ = false;
   Scope *importScope_ = nullptr; // symbols of the used units
 };

@@ -77,6 +77,9 @@ bool SameType(const Type *a, const Type *b) {
     return true;
   if (a->kind != b->kind)
     return false;
+  // a type the runtime declares (PChar, TVarRec) is one type in every module
+  if (!a->cppName.empty() && a->cppName == b->cppName)
+    return true;
   switch (a->kind) {
   case TypeKind::Integer:
     return a->intKind == b->intKind;
@@ -92,8 +95,12 @@ bool SameType(const Type *a, const Type *b) {
     return SameSignature(a, b);
   case TypeKind::Array:
     return a->openArray && b->openArray && SameType(a->base, b->base);
-  case TypeKind::File:
-    return a->base && b->base && SameType(a->base, b->base);
+  case TypeKind::File: // two `file of T` of the same T, or two untyped `file`s
+    return a->base && b->base ? SameType(a->base, b->base) : !a->base && !b->base;
+  case TypeKind::Pointer:
+    // `pointer` is one type, also when each unit's table has its own (typed pointer types
+    // are the same only when they are one declaration)
+    return !a->base && !b->base;
   default:
     return false;
   }
@@ -133,8 +140,10 @@ Conversion AssignConversion(const Type *to, const Type *from) {
   if (to->kind == TypeKind::Pointer) {
     if (from->kind == TypeKind::Nil)
       return Conversion::NilToPointer;
+    // (the same base type: identical, or a predefined one such as char seen from two modules)
     if (from->kind == TypeKind::Pointer &&
-        (to->base == nullptr || from->base == nullptr || to->base == from->base))
+        (to->base == nullptr || from->base == nullptr || to->base == from->base ||
+         (!to->base->declared && !from->base->declared && SameType(to->base, from->base))))
       return Conversion::None;
     // a pointer to a descendant object type is assignable to a pointer to its ancestor
     if (from->kind == TypeKind::Pointer && to->base && from->base &&

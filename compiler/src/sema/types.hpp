@@ -5,6 +5,8 @@
 
 #include <cstdint>
 #include <deque>
+#include <memory>
+#include <memory_resource>
 #include <string>
 #include <vector>
 
@@ -76,6 +78,9 @@ struct ObjectInfo {
   std::vector<Symbol *> fieldSymbols;    // per own field
   std::vector<Symbol *> methodSymbols;   // per own method
   bool hasVmt = false;                   // it or an ancestor declares a virtual method
+  // Its root is the Objects unit's TObject, whose Init zero-fills every field of the object
+  // after the VMT link, whatever its type (check_code_address.cpp, emit_code_address.cpp).
+  bool zeroInit = false;
   std::uint32_t declOffset = 0;
 };
 
@@ -111,7 +116,8 @@ struct Type {
 // Owns every type of one compilation; pointers it hands out stay valid for its lifetime.
 class TypeTable {
 public:
-  TypeTable();
+  // The types live in `memory` (sema::Check passes the module's arena; null: the heap).
+  explicit TypeTable(std::shared_ptr<std::pmr::memory_resource> memory = nullptr);
   TypeTable(const TypeTable &) = delete;
   TypeTable &operator=(const TypeTable &) = delete;
 
@@ -133,8 +139,9 @@ public:
   Type *makeObject();
 
 private:
-  std::deque<Type> types_;
-  std::deque<ObjectInfo> objects_;
+  std::shared_ptr<std::pmr::memory_resource> memory_; // kept alive while the types are
+  std::pmr::deque<Type> types_;
+  std::pmr::deque<ObjectInfo> objects_;
   const Type *error_, *void_, *boolean_, *char_, *string_, *text_, *nil_, *pointer_;
   const Type *ints_[5];
   const Type *reals_[5];

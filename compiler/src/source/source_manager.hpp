@@ -26,9 +26,20 @@ public:
   FileId AddBuffer(std::string name, std::string bytes);
 
   // The text the lexer reads: the file's bytes up to (not including) the first Ctrl-Z.
-  std::string_view Text(FileId file) const;
+  // Inline: every token's spelling is a view of it.
+  std::string_view Text(FileId file) const {
+    if (file >= files_.size())
+      return {};
+    const File &f = *files_[file];
+    return std::string_view(f.data, f.text_size);
+  }
   // The name the file was added under (the path as given).
   const std::string &Name(FileId file) const;
+  // The name generated code gives the file (`#line`): set by the driver to a path that does
+  // not depend on where the tree sits (relative to the working folder, or to the built-in
+  // unit folder), so the C++ of the same sources is byte-identical anywhere. Defaults to Name.
+  const std::string &DisplayName(FileId file) const;
+  void SetDisplayName(FileId file, std::string name);
   std::size_t FileCount() const { return files_.size(); }
 
   // Finds a file already added under this exact path.
@@ -43,12 +54,28 @@ public:
 
 private:
   struct File {
+    File() = default;
+    File(const File &) = delete;
+    File &operator=(const File &) = delete;
+    ~File();
     std::string name;
-    std::string bytes;
+    std::string display_name; // empty: name
+    // The bytes: `owned`, or a read-only mapping of the file (a large file is mapped, not
+    // copied: reading 1.3 MB cost a twentieth of a translation in faults and copying).
+    std::string owned;
+    const char *data = nullptr;
+    std::size_t size = 0;
+    void *mapping = nullptr;
+    std::size_t mapping_size = 0;
     std::size_t text_size = 0;              // bytes before the first Ctrl-Z
     std::vector<std::uint32_t> line_starts; // offset of the first byte of each line
+    // The line (0-based) GetLineCol found last: the emitter asks about locations in source
+    // order, so the next answer is usually this line or the one after (a cache, not state
+    // anyone can observe; a SourceManager is used by one thread).
+    mutable std::uint32_t last_line = 0;
   };
   static void IndexLines(File &file);
+  FileId Add(std::unique_ptr<File> file); // cuts at Ctrl-Z, indexes the lines
   const File *Lookup(FileId file) const;
 
   std::vector<std::unique_ptr<File>> files_;

@@ -3,8 +3,11 @@ add_executable(runtime_tests
   arith_test.cpp
   crt_test.cpp
   dos_test.cpp
+  pchar_test.cpp
+  dosmachine_test.cpp
   eigen_map_test.cpp
   real48_test.cpp
+  objects_test.cpp
   realfmt_test.cpp
   string_test.cpp
   system_test.cpp

@@ -21,6 +21,7 @@ add_library(roopl_rt STATIC
   src/localcode.cpp
   src/objects_rt.cpp
   src/files.cpp
+  src/input_wait.cpp
   src/realfmt.cpp
   src/strconv.cpp
   src/system.cpp
@@ -57,7 +58,7 @@ endif()
 # exported it is roopl::runtime.
 set_target_properties(roopl_rt PROPERTIES EXPORT_NAME runtime)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-# The built-in units' Pascal sources (crt, dos, printer, roopl, and the include file holding
+# The built-in units' Pascal sources (crt, dos, graph, printer, roopl, and the include file holding
 # roopl's interface): an installed roopc reads them from <prefix>/share/roopl/units
 # (compiler/src/driver/build.cpp).
 install(DIRECTORY units/ DESTINATION ${CMAKE_INSTALL_DATADIR}/roopl/units

@@ -528,8 +528,8 @@ void Checker::checkRoutineDecl(const ast::RoutineDecl &d) {
     r->symbol = s;
     if (h.kind == ast::RoutineKind::Function && !h.result)
       diags_.Report(h.name.loc, DiagId::missing_result_type, h.name.name);
-    if (h.directives.forward || !d.body) {
-      r->forward = true;
+    if (h.directives.forward || (!d.body && !h.directives.inline_)) {
+      r->forward = true; // (an inline routine's machine code is its body: reported by the parser)
       if (r->level > 1)
         r->calledBeforeDefined = true; // a nested forward routine needs the std::function form
     }
@@ -663,6 +663,8 @@ void Checker::checkExternalDecl(const ast::RoutineDecl &d, Symbol *prev) {
   r->externalName = name;
   r->forward = false;
   r->defined = true;
+  r->linkedBgiFile = !h.directives.external_name && r->params.empty() && !r->result &&
+                     LinksOnlyBgiFiles(module_);
   out_.routines[d.id] = r;
   // the C++ body was written against the types of the parameters and result: they keep
   // TP's bytes (sema/observed.hpp)
@@ -673,6 +675,33 @@ void Checker::checkExternalDecl(const ast::RoutineDecl &d, Symbol *prev) {
     if (r->result)
       out_.externalTypes.push_back(r->result);
   }
+}
+
+// Whether the module links object files ({$L NAME.OBJ}) and every one is a driver or font
+// file of Borland's Graph unit, turned into an object file by BINOBJ as TP 7's BGILINK example
+// does (CGA, EGAVGA, HERC, ATT, PC3270, IBM8514; TRIP, LITT, SANS, GOTH and the other fonts).
+bool Checker::LinksOnlyBgiFiles(const ast::Module &m) {
+  static const char *const bgi[] = {"CGA",  "EGAVGA", "HERC", "ATT",  "PC3270", "IBM8514",
+                                     "TRIP", "LITT",   "SANS", "GOTH", "BOLD",   "EURO",
+                                     "LCOM", "SCRI",   "SIMP", "TSCR"};
+  bool any = false;
+  for (const ast::Directive &d : m.directives) {
+    if (d.name != "L" || d.argument.empty() || d.argument[0] == '+' || d.argument[0] == '-')
+      continue;
+    std::string base = d.argument;
+    if (const std::size_t slash = base.find_last_of("\\/:"); slash != std::string::npos)
+      base = base.substr(slash + 1);
+    base = base.substr(0, base.find('.'));
+    for (char &c : base)
+      c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    bool known = false;
+    for (const char *b : bgi)
+      known = known || base == b;
+    if (!known)
+      return false;
+    any = true;
+  }
+  return any;
 }
 
 } // namespace roopc::sema

@@ -326,10 +326,8 @@ void Emitter::callStmt(const ast::Expr &call) {
     const Type *pt = p_.info(p).type;
     // pas::New: heap overflow is error 203 at this line; pas::Dispose(nil) is error 204
     (void)pt;
-    // (lvalue: Dispose(PEntry(Item)) of a pointer variable's typecast is Item's storage, which
-    // pas::Dispose takes by reference)
     w_.line(std::string(info.builtin->id == Builtin::New ? "pas::New(" : "pas::Dispose(") +
-            lvalue(p) + ");");
+            expr(p).text + ");");
     return;
   }
   if (info.ref == RefKind::BuiltinCall && info.builtin && info.builtin->id == Builtin::Continue) {

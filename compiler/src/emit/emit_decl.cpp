@@ -241,8 +241,29 @@ std::string Emitter::valueType(const Type *t) const {
                       t->kind == TypeKind::Subrange || t->kind == TypeKind::Array ||
                       t->kind == TypeKind::String || t->kind == TypeKind::Pointer ||
                       t->kind == TypeKind::Set || t->kind == TypeKind::Object ||
-                      t->kind == TypeKind::Procedural || t->kind == TypeKind::File))
-    return qualify(t->unit, CppName(t->name));
+                      t->kind == TypeKind::Procedural || t->kind == TypeKind::File)) {
+    const std::string name = CppName(t->name);
+    // inside an object's class or methods, a member named as the type (`Color: Color`) hides
+    // it: the type is named from its namespace (objects and so their members are global)
+    if (t->declLevel == 0 && memberNames_.count(name))
+      return (t->unit.empty() ? ns_ : CppNamespace(t->unit)) + "::" + name;
+    return qualify(t->unit, name);
+  }
+  return structuralType(t);
+}
+
+// An array bound or string length: the Pascal constant's name where the source wrote one
+// (pas::Array<TPart, 1, MaxParts>), the number otherwise (and for System's constants).
+std::string Emitter::constantOr(const Symbol *c, std::int64_t value) const {
+  if (c && c->value.kind == ConstValue::Kind::Ordinal && c->value.ord == value &&
+      !(p_.systemScope && p_.systemScope->lookupLocal(c->name) == c))
+    return symbolName(*c);
+  return std::to_string(value);
+}
+
+std::string Emitter::structuralType(const Type *t) const {
+  if (!t)
+    return "void";
   switch (t->kind) {
   case TypeKind::Integer:
     return intType(t->intKind);
@@ -265,7 +286,9 @@ std::string Emitter::valueType(const Type *t) const {
     }
     return "pas::real";
   case TypeKind::String:
-    return t->maxLen == 255 ? "pas::string" : "pas::String<" + std::to_string(t->maxLen) + ">";
+    if (t->maxLen == 255 && !t->hiConst)
+      return "pas::string";
+    return "pas::String<" + constantOr(t->hiConst, t->maxLen) + ">";
   case TypeKind::Subrange: {
     const Type *b = OrdinalBase(t);
     if (b->kind == TypeKind::Integer)
@@ -273,8 +296,13 @@ std::string Emitter::valueType(const Type *t) const {
     return valueType(b);
   }
   case TypeKind::Array:
-    return "pas::Array<" + cppType(t->base) + ", " + std::to_string(OrdLow(t->index)) + ", " +
-           std::to_string(OrdHigh(t->index)) + ">";
+    return "pas::Array<" + componentType(t, t->base) + ", " +
+           constantOr(t->index->kind == TypeKind::Subrange ? t->index->loConst : nullptr,
+                      OrdLow(t->index)) +
+           ", " +
+           constantOr(t->index->kind == TypeKind::Subrange ? t->index->hiConst : nullptr,
+                      OrdHigh(t->index)) +
+           ">";
   case TypeKind::Enum:
   case TypeKind::Record: {
     auto it = anonNames_.find(t);
@@ -316,7 +344,7 @@ void Emitter::emitTypeDefinition(const Type *t, const std::string &name) {
     // a field whose type is spelled like a field (`Kind: Kind`) gets its type through an alias
     // declared before the struct (a local record cannot name its types qualified)
     for (const Field &f : t->fields) {
-      const std::string plain = cppType(f.type);
+      const std::string plain = componentType(t, f.type);
       if (memberTypeClashes(t, plain)) {
         const std::string alias = name + "_" + CppName(f.name) + "_t";
         w_.line("using " + alias + " = " + plain + ";");
@@ -635,35 +663,29 @@ void Emitter::emitTypeInner(const ast::TypeDecl &d) {
         (t->base->kind == TypeKind::Array || t->base->kind == TypeKind::String ||
          t->base->kind == TypeKind::Set || t->base->kind == TypeKind::Subrange ||
          t->base->kind == TypeKind::Procedural || t->base->kind == TypeKind::File)) {
-      Type base = *t->base;
-      base.declared = false;
       if (declareAheadForPointer(t->base)) {
-        w_.line("using " + name + " = " + cppType(&base) + " *;");
+        w_.line("using " + name + " = " + structuralType(t->base) + " *;");
         return;
       }
       // the target names a type still to come that C++ cannot declare ahead: the alias
       // follows the target's declaration
-      Type copy = *t;
-      copy.declared = false;
-      deferredPointers_[t->base].push_back("using " + name + " = " + cppType(&copy) + ";");
+      deferredPointers_[t->base].push_back("using " + name + " = " + structuralType(t) + ";");
       return;
     }
     if (t->kind == TypeKind::Procedural) {
       w_.line("using " + name + " = " + procType(t, "*") + ";");
       return;
     }
-    Type copy = *t;
-    copy.declared = false;
     // C++ cannot declare an alias of a pointer to a non-class type ahead of that type: the
     // alias follows the type's own declaration
     if (t->kind == TypeKind::Pointer && t->base && t->base->declared &&
         t->base->kind != TypeKind::Record && t->base->kind != TypeKind::Object &&
         t->base->unit == unit_ && t->base->declLevel == level_ &&
         !emittedTypes_.count(t->base)) {
-      deferredPointers_[t->base].push_back("using " + name + " = " + cppType(&copy) + ";");
+      deferredPointers_[t->base].push_back("using " + name + " = " + structuralType(t) + ";");
       return;
     }
-    w_.line("using " + name + " = " + cppType(&copy) + ";");
+    w_.line("using " + name + " = " + structuralType(t) + ";");
     return;
   }
   w_.line("using " + name + " = " + valueType(t) + ";");
@@ -762,19 +784,6 @@ bool Emitter::memberTypeClashes(const Type *owner, const std::string &text) cons
   return false;
 }
 
-// The C++ type of a field of object type `owner` (declared at namespace level): qualified with
-// its namespace when it would clash with a field's name.
-std::string Emitter::memberType(const Type *owner, const Type *member) {
-  const std::string plain = cppType(member);
-  if (!memberTypeClashes(owner, plain))
-    return plain;
-  const bool saved = qualifyAll_;
-  qualifyAll_ = true;
-  std::string q = cppType(member);
-  qualifyAll_ = saved;
-  return q;
-}
-
 // The fields of a record whose variant path starts with `prefix`: those of exactly that path,
 // then an anonymous union of one anonymous struct per variant (TP's overlay).
 void Emitter::emitRecordFields(const Type *t, const std::vector<int> &prefix) {
@@ -787,7 +796,7 @@ void Emitter::emitRecordFields(const Type *t, const std::vector<int> &prefix) {
       continue;
     if (f.variant.size() == prefix.size()) {
       auto alias = fieldAliases_.find(&f);
-      w_.line((alias != fieldAliases_.end() ? alias->second : cppType(f.type)) + " " +
+      w_.line((alias != fieldAliases_.end() ? alias->second : componentType(t, f.type)) + " " +
               CppName(f.name) + ";");
     }
     else

@@ -62,7 +62,6 @@ private:
   bool declareAheadForPointer(const sema::Type *t);
   void emitVar(const ast::VarDecl &d, DeclMode mode);
   std::string qualify(const std::string &unit, const std::string &name) const;
-  std::string memberType(const sema::Type *owner, const sema::Type *member);
   std::string lvalue(const ast::Expr &e);
   bool memberTypeClashes(const sema::Type *owner, const std::string &text) const;
   std::unordered_map<const sema::Field *, std::string> fieldAliases_; // see emitTypeDefinition
@@ -169,6 +168,14 @@ private:
   std::string cppType(const sema::Type *t) const;
   // The C++ type of a value of type t (casts, constants, function results).
   std::string valueType(const sema::Type *t) const;
+  // valueType of t written out even when t has a name (the alias's own declaration).
+  std::string structuralType(const sema::Type *t) const;
+  std::string constantOr(const sema::Symbol *c, std::int64_t value) const;
+  // The C++ type of a field or element of type t inside `container` (a record, array or
+  // object type): TP's storage type when the program sees the container's bytes
+  // (sema/observed.hpp), the held value type otherwise.
+  std::string componentType(const sema::Type *container, const sema::Type *t) const;
+  bool tpBytes(const sema::Type *container) const;
   // A variable of type t held as a value (nothing sees its bytes): a multi-byte number's
   // plain C++ type, pas::RoundedReal for a real; cppType(t) for every other type.
   std::string heldType(const sema::Type *t) const;
@@ -189,6 +196,9 @@ private:
   std::string intType(sema::IntKind k) const;
   std::string symbolName(const sema::Symbol &s) const;
   // issue 3
+  // A routine as a procedural value (`F := Name`, `@Name` with address): its name, or an
+  // adapter of the procedural signature for an external routine with natural C++ types.
+  std::string procValue(const sema::Routine &r, bool address = false) const;
   std::string routineRef(const sema::Routine &r) const;
   bool ioChecksAt(SourceLoc loc) const;
   std::string fileArg(const std::string &f) const;
@@ -215,6 +225,11 @@ private:
   std::vector<const sema::Routine *> routineStack_;
   bool needsFunctional_ = false;
   bool qualifyAll_ = false; // qualify() names even the current unit's namespace
+  // The member names (C++ spelling) of the object whose class or method is being written,
+  // ancestors' included: a global type of one of these names is written qualified.
+  std::unordered_set<std::string> memberNames_;
+  // memberNames_ for object type t (emit_object.cpp).
+  std::unordered_set<std::string> MemberNamesOf(const sema::Type *t) const;
   std::unordered_set<const sema::Routine *> emittedExternals_;
   int level_ = 0;
   // Enclosing loops and case statements: Break inside a case (a C++ switch) needs a goto.

@@ -10,6 +10,7 @@ add_library(roopc_sema STATIC
   check_labels.cpp
   check_filerec.cpp
   check_object.cpp
+  check_observed.cpp
   check_pchar.cpp
   check_stmt.cpp
   check_system.cpp
@@ -19,6 +20,7 @@ add_library(roopc_sema STATIC
   type_rules.cpp
   types.cpp
   layout.cpp
+  observed.cpp
 )
 target_include_directories(roopc_sema PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(roopc_sema PUBLIC roopc_ast roopc_diag roopc_source)

@@ -689,6 +689,15 @@ void Checker::checkExternalDecl(const ast::RoutineDecl &d, Symbol *prev) {
       diags_.Report(h.name.loc, DiagId::object_file_routine, h.name.name);
   }
   out_.routines[d.id] = r;
+  // the C++ body was written against the types of the parameters and result: they keep
+  // TP's bytes (sema/observed.hpp)
+  if (options_.layout == DataLayout::Turbo) {
+    for (const Param &p : r->params)
+      if (p.type)
+        out_.externalTypes.push_back(p.type);
+    if (r->result)
+      out_.externalTypes.push_back(r->result);
+  }
 }
 
 // Whether the module links object files ({$L NAME.OBJ}; not the {$L+}/{$L-} switch).

@@ -135,6 +135,13 @@ struct CheckedProgram {
   std::string runtimeHeader;
   // The data layout the module was checked in (SizeOf's sizes; the emitter's storage types).
   DataLayout layout = DataLayout::Turbo;
+  // Record, array and object types whose bytes this module sees or whose scalar components
+  // must be in TP's storage types (check_observed.cpp); sema/observed.hpp closes them over
+  // the program.
+  std::vector<const Type *> observedTypes;
+  // The parameter and result types of the module's external routines (their C++ bodies see
+  // them; sema/observed.hpp).
+  std::vector<const Type *> externalTypes;
   // A unit of the built-in unit directory (Crt, Dos, Printer, roopl, ...): its routines'
   // var parameters of string types take every string type, as TP's standard routines do.
   // Set by the driver.

@@ -3,11 +3,15 @@
 // into an Eigen::Matrix4d (exact: a 6-byte real is a double), computes in double and stores
 // the result back, each element rounded to the 6-byte real as a Pascal assignment would
 // round it. So what a program writes into `location^[i, j]` is exactly what these routines
-// compute with, and their results are what it reads back (README.md: the cost). A program in
-// the native layout has double matrices; the same algorithms serve it (NativeMatrix).
+// compute with, and their results are what it reads back (README.md: the cost). A program
+// that never sees a matrix's bytes holds it as doubles rounded to the 6-byte real
+// (HeldMatrix: loaded as they are, stored rounded); one in the native layout has plain double
+// matrices (NativeMatrix). The same algorithms serve all three.
 #include "roopl_rt.hpp"
 
 #include <cmath>
+#include <cstring>
+#include <type_traits>
 #include <numbers>
 
 #include <Eigen/Geometry>
@@ -38,6 +42,31 @@ template <class M> void Store(M *m, const RowMajor4 &r) {
   for (int i = 0; i < 4; ++i)
     for (int j = 0; j < 4; ++j)
       (*m)[i + 1][j + 1] = r(i, j);
+}
+
+// The held matrix (a program that never sees its bytes): sixteen doubles in a row, loaded as
+// they are, and stored rounded to the 6-byte real together, as sixteen Pascal assignments
+// would round them (Veltkamp's split, 0 below the smallest 6-byte real, error 205 above the
+// largest), in Eigen's packets with one overflow test for the lot.
+static_assert(sizeof(HeldMatrix) == 16 * sizeof(double) &&
+              std::is_trivially_copyable_v<HeldMatrix>);
+
+RowMajor4 Load(const HeldMatrix *m) {
+  RowMajor4 r;
+  std::memcpy(r.data(), m, sizeof(HeldMatrix));
+  return r;
+}
+
+void Store(HeldMatrix *m, const RowMajor4 &r) {
+  using Flat = Eigen::Array<double, 16, 1>;
+  const Flat x = Eigen::Map<const Flat>(r.data());
+  const Flat c = x * 8193.0;
+  const Flat q = c - (c - x);
+  const Flat a = q.abs();
+  if (!(a <= pas::detail::kReal48Max).all()) [[unlikely]] // (NaNs too)
+    pas::detail::real_overflow(pas::Loc::current());
+  const Flat out = (a < pas::detail::kReal48Min).select(Flat::Zero(), q);
+  std::memcpy(static_cast<void *>(m), out.data(), sizeof(HeldMatrix));
 }
 
 template <class M> void SetEulerOf(M *out, double px, double py, double pz, double fi,
@@ -102,12 +131,17 @@ template <class M> void WriteLocationOf(pas::Text &f, const M *in) {
 
 void NewMatrix(Matrix *&M) { M = new Matrix; }
 void NewMatrix(NativeMatrix *&M) { M = new NativeMatrix; }
+void NewMatrix(HeldMatrix *&M) { M = new HeldMatrix; }
 
 void SetEuler(Matrix *M, pas::real px, pas::real py, pas::real pz, pas::real fi,
               pas::real theta, pas::real psi) {
   SetEulerOf(M, px, py, pz, fi, theta, psi);
 }
 void SetEuler(NativeMatrix *M, pas::real px, pas::real py, pas::real pz, pas::real fi,
+              pas::real theta, pas::real psi) {
+  SetEulerOf(M, px, py, pz, fi, theta, psi);
+}
+void SetEuler(HeldMatrix *M, pas::real px, pas::real py, pas::real pz, pas::real fi,
               pas::real theta, pas::real psi) {
   SetEulerOf(M, px, py, pz, fi, theta, psi);
 }
@@ -120,21 +154,43 @@ void ToEuler(NativeMatrix *M, pas::real &px, pas::real &py, pas::real &pz, pas::
              pas::real &theta, pas::real &psi) {
   ToEulerOf(M, px, py, pz, fi, theta, psi);
 }
+void ToEuler(HeldMatrix *M, pas::real &px, pas::real &py, pas::real &pz, pas::real &fi,
+             pas::real &theta, pas::real &psi) {
+  ToEulerOf(M, px, py, pz, fi, theta, psi);
+}
 
 void Invert(Matrix *M) { InvertOf(M); }
 void Invert(NativeMatrix *M) { InvertOf(M); }
+// The held matrix's elements are 6-byte reals already: the transposed rotation moves as it
+// is, and only the new translation is rounded (three stores instead of sixteen).
+void Invert(HeldMatrix *M) {
+  const RowMajor4 m = Load(M);
+  const Eigen::Matrix3d rt = m.topLeftCorner<3, 3>().transpose();
+  const Eigen::Vector3d p = -(rt * m.topRightCorner<3, 1>());
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j)
+      (*M)[i + 1][j + 1].v = rt(i, j);
+    (*M)[i + 1][4] = p(i); // (rounded)
+  }
+  for (int j = 1; j <= 4; ++j)
+    (*M)[4][j].v = j == 4 ? 1.0 : 0.0;
+}
 
 // (Load evaluates the product into a temporary: F may be M itself)
 void LeftMultiply(Matrix *M, Matrix *F) { Store(M, Load(F) * Load(M)); }
 void LeftMultiply(NativeMatrix *M, NativeMatrix *F) { Store(M, Load(F) * Load(M)); }
+void LeftMultiply(HeldMatrix *M, HeldMatrix *F) { Store(M, Load(F) * Load(M)); }
 
 void RightMultiply(Matrix *M, Matrix *F) { Store(M, Load(M) * Load(F)); }
 void RightMultiply(NativeMatrix *M, NativeMatrix *F) { Store(M, Load(M) * Load(F)); }
+void RightMultiply(HeldMatrix *M, HeldMatrix *F) { Store(M, Load(M) * Load(F)); }
 
 bool Equal(Matrix *A, Matrix *B) { return EqualOf(A, B); }
 bool Equal(NativeMatrix *A, NativeMatrix *B) { return EqualOf(A, B); }
+bool Equal(HeldMatrix *A, HeldMatrix *B) { return EqualOf(A, B); }
 
 void WriteLocation(pas::Text &f, Matrix *M) { WriteLocationOf(f, M); }
 void WriteLocation(pas::Text &f, NativeMatrix *M) { WriteLocationOf(f, M); }
+void WriteLocation(pas::Text &f, HeldMatrix *M) { WriteLocationOf(f, M); }
 
 } // namespace roopl::rt

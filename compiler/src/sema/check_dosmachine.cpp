@@ -17,6 +17,8 @@
 
 namespace roopc::sema {
 
+using diag::DiagId;
+
 namespace {
 
 constexpr const char *kRegisterNames[] = {"Flags", "CS", "IP", "AX", "BX", "CX",

@@ -251,7 +251,8 @@ TEST(LexerErrors, InvalidCharactersReportedOncePerRun) {
 // Turbo Pascal's scanner took every byte below #32 for a blank: tabs and form feeds, and the
 // #0, #1 and #31 bytes old editors and file transfers left behind.
 TEST(Lexer, ControlBytesAreBlanks) {
-  Lexed l(std::string("i\0j\tk\fl\x01m\x1Fn\x0Bo", 15));
+  const char text[] = "i\0j\tk\fl\x01m\x1Fn\x0Bo";
+  Lexed l(std::string(text, sizeof text - 1)); // (the #0 inside: not a C string)
   EXPECT_EQ(l.Errors(), "");
   EXPECT_EQ(l.Kinds(), (std::vector<K>{K::Identifier, K::Identifier, K::Identifier, K::Identifier,
                                        K::Identifier, K::Identifier, K::Identifier, K::EndOfFile}));
@@ -260,9 +261,9 @@ TEST(Lexer, ControlBytesAreBlanks) {
 }
 
 TEST(Lexer, ControlBytesInsideAStringStay) {
-  Lexed l(std::string("s := 'a\tb\x01c'", 15));
+  Lexed l(std::string("s := 'a\tb\x01" "c'"));
   EXPECT_EQ(l.Errors(), "");
-  EXPECT_EQ(l.tb.StringValue(l[2]), std::string("a\tb\x01c"));
+  EXPECT_EQ(l.tb.StringValue(l[2]), std::string("a\tb\x01" "c"));
 }
 
 TEST(LexerErrors, StrayClosingBrace) {
